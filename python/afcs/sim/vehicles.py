@@ -13,6 +13,54 @@ from .signals import COMMON_SIGNALS, Signal
 
 
 @dataclass(frozen=True)
+class Control:
+    """A command the trim and linear models use as a free input.
+
+    Parameters
+    ----------
+    prop : str
+        Command property (free in the compiled model).
+    lower, upper : float or str
+        Limits, in the property's SI unit, or the name of a model parameter
+        holding the limit.
+    guess : float, optional
+        Starting value for trim; the middle of the range by default.
+    """
+
+    prop: str
+    lower: float | str
+    upper: float | str
+    guess: float | None = None
+
+
+@dataclass(frozen=True)
+class Envelope:
+    """Where random states of the equivalence check are drawn (SI).
+
+    Parameters
+    ----------
+    airspeed, altitude : tuple of float
+        Ranges of true airspeed (m/s) and height (m).
+    alpha, beta : tuple of float
+        Ranges of angle of attack and sideslip (rad).
+    attitude : float
+        Largest roll and pitch angle magnitude (rad).
+    rate : float
+        Largest body rate magnitude (rad/s).
+    wind : float
+        Largest wind component (m/s).
+    """
+
+    airspeed: tuple = (0.0, 5.0)
+    altitude: tuple = (1.0, 100.0)
+    alpha: tuple = (-3.14159, 3.14159)
+    beta: tuple = (-1.5, 1.5)
+    attitude: float = 0.6
+    rate: float = 2.0
+    wind: float = 3.0
+
+
+@dataclass(frozen=True)
 class Vehicle:
     """A vehicle: a JSBSim model plus the signals afcs exposes for it.
 
@@ -32,6 +80,14 @@ class Vehicle:
         through the ground.
     impact_margin : float
         See `resting_height`, m.
+    controls : tuple of Control
+        Inputs of trim and linear models by default.
+    envelope : Envelope
+        Flight envelope for the equivalence check's random states.
+    rotorcraft : bool
+        Whether the vehicle can hover (trim default condition).
+    location : tuple of float
+        Default geodetic latitude and longitude (deg) for trims and checks.
     """
 
     name: str
@@ -40,6 +96,10 @@ class Vehicle:
     failure_systems: tuple = ()
     resting_height: float = 0.0
     impact_margin: float = 0.05
+    controls: tuple = ()
+    envelope: Envelope = Envelope()
+    rotorcraft: bool = False
+    location: tuple = (0.0, 0.0)
     all_signals: dict = field(init=False, repr=False, compare=False)
 
     def __post_init__(self):
@@ -79,6 +139,12 @@ VEHICLES = {
             failure_systems=("QballX4-failures.xml",),
             resting_height=0.25,
             impact_margin=0.05,
+            controls=tuple(Control(f"fcs/rotor[{i}]/pwm-cmd", 0.0, "propulsion/qballx4/pwm-max")
+                           for i in range(1, 5)),
+            envelope=Envelope(airspeed=(0.0, 5.0), altitude=(1.0, 100.0), attitude=0.6, rate=2.0,
+                              wind=3.0),
+            rotorcraft=True,
+            location=(45.4972, -73.5790),
         ),
     )
 }
@@ -103,4 +169,4 @@ def get_vehicle(name):
         raise UnknownNameError("vehicle", name, sorted(VEHICLES)) from None
 
 
-__all__ = ["Vehicle", "VEHICLES", "get_vehicle"]
+__all__ = ["Control", "Envelope", "Vehicle", "VEHICLES", "get_vehicle"]

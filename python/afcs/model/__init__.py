@@ -1,0 +1,12 @@
+"""CasADi back end: the JSBSim XML compiled for trim, linearisation and NMPC.
+
+``load`` compiles a vehicle, ``check`` compares it with JSBSim, ``trim``
+finds equilibria, ``linearize`` returns exact linear models.
+"""
+from .check import CheckResult, check
+from .errors import CompileError, TrimError
+from .model import Model, load
+from .trim import Condition, TrimResult, trim
+
+__all__ = ["CheckResult", "CompileError", "Condition", "Model", "TrimError", "TrimResult",
+           "check", "load", "trim"]

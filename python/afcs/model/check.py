@@ -1,0 +1,217 @@
+"""Equivalence of the two back ends: JSBSim and the compiled CasADi model.
+
+:func:`check` puts JSBSim in random states within the vehicle's envelope,
+with random commands and failure settings, steps it a few times so that the
+lags and actuators leave equilibrium, then freezes the integration and lets
+every model see the same state. It reads back from JSBSim everything the
+compiled model needs (rigid-body state, dynamic component outputs, free
+properties), evaluates the compiled forces, moments and accelerations, and
+compares.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..root import jsbsim_root
+from ..sim.vehicles import get_vehicle
+from ..units import FT, LBF, LBF_FT
+from .model import load
+
+#: Acceptance: relative difference, or absolute (N, N m) near zero.
+REL_TOL = 1e-9
+ABS_TOL = 1e-6
+
+_JSB_FM = (["forces/fbx-aero-lbs", "forces/fby-aero-lbs", "forces/fbz-aero-lbs"],
+           ["moments/l-aero-lbsft", "moments/m-aero-lbsft", "moments/n-aero-lbsft"],
+           ["forces/fbx-external-lbs", "forces/fby-external-lbs", "forces/fbz-external-lbs"],
+           ["moments/l-external-lbsft", "moments/m-external-lbsft", "moments/n-external-lbsft"],
+           ["accelerations/udot-ft_sec2", "accelerations/vdot-ft_sec2", "accelerations/wdot-ft_sec2"],
+           ["accelerations/pdot-rad_sec2", "accelerations/qdot-rad_sec2", "accelerations/rdot-rad_sec2"])
+_LABELS = ("F_aero", "M_aero", "F_ext", "M_ext", "uvw_dot", "pqr_dot")
+_SI = (LBF, LBF_FT, LBF, LBF_FT, FT, 1.0)
+
+
+@dataclass
+class CheckResult:
+    """Outcome of :func:`check`.
+
+    Attributes
+    ----------
+    vehicle : str
+    n : int
+        Number of random states compared.
+    max_relative_error : float
+        Largest relative difference of forces and moments over all states and
+        components whose magnitude exceeds the absolute tolerance.
+    max_absolute_error : float
+        Largest absolute difference of forces (N) and moments (N m).
+    max_acceleration_error : float
+        Largest relative difference of the body accelerations (u, v, w, p,
+        q, r dots): the equations of motion against JSBSim's.
+    worst : dict
+        Where the largest relative difference occurred.
+    passed : bool
+        Every force and moment within REL_TOL relative or ABS_TOL absolute.
+    """
+
+    vehicle: str
+    n: int
+    max_relative_error: float
+    max_absolute_error: float
+    max_acceleration_error: float
+    worst: dict = field(default_factory=dict)
+    passed: bool = False
+
+    def to_dict(self):
+        return {"vehicle": self.vehicle, "n": self.n, "max_relative_error": self.max_relative_error,
+                "max_absolute_error": self.max_absolute_error,
+                "max_acceleration_error": self.max_acceleration_error, "worst": self.worst,
+                "passed": self.passed, "rel_tol": REL_TOL, "abs_tol": ABS_TOL}
+
+
+def _fdm(vehicle, dt):
+    import jsbsim
+
+    fdm = jsbsim.FGFDMExec(str(jsbsim_root()))
+    fdm.set_debug_level(0)
+    fdm.set_dt(dt)
+    if not fdm.load_model(vehicle):
+        from ..errors import ModelLoadError
+        raise ModelLoadError("JSBSim could not load", vehicle)
+    return fdm
+
+
+def _sample_state(rng, env, lat0, lon0):
+    vt = rng.uniform(*env.airspeed)
+    alpha, beta = rng.uniform(*env.alpha), rng.uniform(*env.beta)
+    ua = vt * math.cos(alpha) * math.cos(beta)
+    va = vt * math.sin(beta)
+    wa = vt * math.sin(alpha) * math.cos(beta)
+    return {
+        "lat": math.radians(lat0) + rng.uniform(-0.01, 0.01),
+        "lon": math.radians(lon0) + rng.uniform(-0.01, 0.01),
+        "h": rng.uniform(*env.altitude), "u": ua, "v": va, "w": wa,
+        "phi": rng.uniform(-env.attitude, env.attitude), "theta": rng.uniform(-env.attitude, env.attitude),
+        "psi": rng.uniform(-math.pi, math.pi),
+        "p": rng.uniform(-env.rate, env.rate), "q": rng.uniform(-env.rate, env.rate),
+        "r": rng.uniform(-env.rate, env.rate),
+    }
+
+
+def _bound(model, b, p):
+    if isinstance(b, str):
+        return float(p[model.index("p", b)])
+    return float(b)
+
+
+def check(vehicle, n=20, seed=0, steps=5, dt=1.0 / 120.0):
+    """Compare JSBSim and the compiled model at `n` random states.
+
+    Parameters
+    ----------
+    vehicle : str
+        A vehicle under ``aircraft/``.
+    n : int
+        Number of random states.
+    seed : int
+        Seed of the random states (the same seed gives the same states).
+    steps : int
+        JSBSim steps, with random commands, before each comparison, so that
+        lags and actuators are away from equilibrium.
+    dt : float
+        JSBSim time step, s.
+
+    Returns
+    -------
+    CheckResult
+    """
+    v = get_vehicle(vehicle)
+    model = load(vehicle, dt=dt)
+    fcheck = model.check_function()
+    rng = np.random.default_rng(seed)
+    fdm = _fdm(vehicle, dt)
+    pm = fdm.get_property_manager()
+    free = list(model.inputs) + list(model.params)
+    nodes = {}
+    for name in free + list(model.dynamic_outputs):
+        node = pm.get_node(name, False)
+        nodes[name] = node
+    p_default = model.p0()
+    rel_max = abs_max = acc_max = 0.0
+    worst, failed = {}, False
+    for k in range(n):
+        st = _sample_state(rng, v.envelope, *v.location)
+        fdm["ic/lat-geod-rad"], fdm["ic/long-gc-rad"] = st["lat"], st["lon"]
+        fdm["ic/h-sl-ft"] = st["h"] / FT
+        for a in "uvw":
+            fdm[f"ic/{a}-fps"] = st[a] / FT
+        for a in ("phi", "theta", "psi"):
+            fdm[f"ic/{a}-rad"] = st[a]
+        for a in "pqr":
+            fdm[f"ic/{a}-rad_sec"] = st[a]
+        # failure channels with a declared range: random within it
+        for name in model.params:
+            var = model.variables[name]
+            node = nodes.get(name)
+            if node is None:
+                continue
+            if var.role == "failure" and var.lower is not None and var.upper is not None:
+                if "/malfunction/" in name:
+                    val = float(rng.random() < 0.15)
+                else:
+                    val = rng.uniform(var.lower, var.upper) if rng.random() < 0.5 else var.default
+                node.set_double_value(val / var.scale)
+        cmds = []
+        for ctl in v.controls:
+            lo, hi = _bound(model, ctl.lower, p_default), _bound(model, ctl.upper, p_default)
+            cmds.append((ctl.prop, lo, hi))
+            fdm[ctl.prop] = rng.uniform(lo, hi) / model.variables[ctl.prop].scale
+        fdm.run_ic()
+        for d in ("north", "east", "down"):
+            fdm[f"atmosphere/wind-{d}-fps"] = rng.uniform(-v.envelope.wind, v.envelope.wind) / FT
+        for _ in range(steps):
+            for prop, lo, hi in cmds:
+                fdm[prop] = rng.uniform(lo, hi) / model.variables[prop].scale
+            fdm.run()
+        fdm.suspend_integration()
+        fdm.run()
+        fdm.run()
+        x = [fdm["position/lat-geod-rad"], fdm["position/long-gc-rad"], fdm["position/geod-alt-ft"] * FT]
+        x += [fdm[f"velocities/{a}-fps"] * FT for a in "uvw"]
+        x += [fdm[f"attitude/{a}-rad"] for a in ("phi", "theta", "psi")]
+        x += [fdm[f"velocities/{a}-rad_sec"] for a in "pqr"]
+        y = [nodes[o].get_double_value() for o in model.dynamic_outputs]
+        u = [nodes[i].get_double_value() * model.variables[i].scale for i in model.inputs]
+        p = []
+        for i, name in enumerate(model.params):
+            node = nodes.get(name)
+            p.append(node.get_double_value() * model.variables[name].scale if node is not None
+                     else p_default[i])
+        gear = [fdm[f"forces/fb{a}-gear-lbs"] for a in "xyz"]
+        jsb = [np.array([fdm[q] for q in group]) for group in _JSB_FM]
+        fdm.resume_integration()
+        if any(abs(g) > 0 for g in gear):
+            raise RuntimeError(f"check state {k} of {vehicle} touches the ground: widen the envelope's altitude")
+        comp = np.array(fcheck(x, y, u, p)).reshape(-1)
+        for j, (label, scale) in enumerate(zip(_LABELS, _SI)):
+            a, b = jsb[j] * scale, comp[3 * j:3 * j + 3] * scale
+            for axis in range(3):
+                err = abs(a[axis] - b[axis])
+                mag = max(abs(a[axis]), abs(b[axis]))
+                rel = err / mag if mag > 0 else 0.0
+                if label in ("uvw_dot", "pqr_dot"):
+                    if mag > 1e-6:
+                        acc_max = max(acc_max, rel)
+                    continue
+                abs_max = max(abs_max, err)
+                if (rel >= REL_TOL) if mag > ABS_TOL else (err >= ABS_TOL):
+                    failed = True
+                if mag > ABS_TOL and rel > rel_max:
+                    rel_max = rel
+                    worst = {"state": k, "quantity": f"{label}[{'xyz'[axis]}]", "jsbsim": a[axis],
+                             "compiled": b[axis]}
+    return CheckResult(vehicle, n, rel_max, abs_max, acc_max, worst, not failed)

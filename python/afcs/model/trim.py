@@ -1,0 +1,423 @@
+"""Trim on the compiled model: CasADi's Newton rootfinder, IPOPT when it must.
+
+A trim is a state and inputs where the body accelerations, the Euler angle
+rates (but the turn rate) and the derivatives of every system state vanish,
+with the flight condition imposed: airspeed, flight-path angle, bank or
+sideslip, or hover (no motion over the ground). The square system is solved
+by ``casadi.rootfinder`` (Newton, exact Jacobian); if Newton fails or leaves
+the control limits, a bounded least-squares problem is solved by IPOPT
+(``casadi.nlpsol``), whose optimum either is a trim or says which equations
+cannot be met.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import casadi as ca
+import numpy as np
+
+from ..errors import ParameterError
+from ..sim.vehicles import get_vehicle
+from .compiler import RIGID_STATES
+from .errors import TrimError
+from .model import Model, load
+
+#: Largest residual of a trim (SI: m/s^2, rad/s^2, rad/s, m/s, units/s).
+RESIDUAL_TOL = 1e-8
+
+_EQ_LABEL = {
+    "u": "u-dot (axial force balance)", "v": "v-dot (side force balance)",
+    "w": "w-dot (normal force balance)", "p": "p-dot (rolling moment balance)",
+    "q": "q-dot (pitching moment balance)", "r": "r-dot (yawing moment balance)",
+    "phi": "phi-dot", "theta": "theta-dot", "psi": "psi-dot (turn rate)",
+}
+
+
+@dataclass
+class Condition:
+    """A flight condition to trim for (SI).
+
+    Parameters
+    ----------
+    airspeed : float, optional
+        True airspeed, m/s (not for hover).
+    altitude : float
+        Height above the WGS84 ellipsoid, m.
+    gamma : float
+        Flight-path angle over the ground, rad (climb positive).
+    bank : float, optional
+        Bank angle of a coordinated turn (lateral specific force zero), rad.
+    turn_rate : float, optional
+        Heading rate of a coordinated turn, rad/s (instead of `bank`).
+    sideslip : float, optional
+        Sideslip of a steady straight sideslip, rad.
+    hover : bool
+        No motion over the ground (rotorcraft).
+    heading : float
+        True heading, rad.
+    lat, lon : float, optional
+        Geodetic latitude and longitude, rad; the vehicle's default location.
+    params : dict
+        Parameter values to set (failure channels, mass, wind...), SI.
+    fixed : dict
+        Inputs held at given values instead of trimmed, SI.
+    """
+
+    airspeed: float | None = None
+    altitude: float = 0.0
+    gamma: float = 0.0
+    bank: float | None = None
+    turn_rate: float | None = None
+    sideslip: float | None = None
+    hover: bool = False
+    heading: float = 0.0
+    lat: float | None = None
+    lon: float | None = None
+    params: dict = field(default_factory=dict)
+    fixed: dict = field(default_factory=dict)
+
+    def validate(self):
+        if self.hover and self.airspeed not in (None, 0.0):
+            raise ParameterError("a hover has no airspeed: give either hover or airspeed")
+        if not self.hover and (self.airspeed is None or self.airspeed <= 0):
+            raise ParameterError("give a positive airspeed, or hover=True")
+        if sum(v is not None for v in (self.bank, self.turn_rate, self.sideslip)) > 1:
+            raise ParameterError("give at most one of bank, turn_rate and sideslip")
+        if self.hover and (self.bank or self.turn_rate or self.sideslip or self.gamma):
+            raise ParameterError("a hover trim takes no bank, turn rate, sideslip or gamma")
+
+
+@dataclass
+class TrimResult:
+    """A trimmed state and inputs.
+
+    Attributes
+    ----------
+    x, u, p : numpy.ndarray
+        State, input and parameter vectors (SI) of :attr:`model`.
+    residuals : dict
+        Equation -> residual at the trim.
+    success : bool
+    solver : str
+        ``"newton"`` or ``"ipopt"``.
+    iterations : int
+    time_s : float
+        Wall time of the solution, s.
+    """
+
+    model: Model
+    condition: Condition
+    x: np.ndarray
+    u: np.ndarray
+    p: np.ndarray
+    residuals: dict
+    success: bool
+    solver: str
+    iterations: int
+    time_s: float
+
+    @property
+    def state(self):
+        """State name -> SI value."""
+        return dict(zip(self.model.states, map(float, self.x)))
+
+    @property
+    def inputs(self):
+        """Input name -> SI value."""
+        return dict(zip(self.model.inputs, map(float, self.u)))
+
+    def value(self, name):
+        """Any model output (state, derived name or property) at the trim, SI."""
+        return float(self.model.output_function([name])(self.x, self.u, self.p))
+
+    def to_dict(self):
+        out = {"success": self.success, "vehicle": self.model.vehicle, "state": self.state,
+               "inputs": self.inputs, "residuals": self.residuals, "time_s": self.time_s,
+               "solver": self.solver, "iterations": self.iterations}
+        if not self.condition.hover:
+            out["alpha_rad"] = self.value("alpha")
+            out["beta_rad"] = self.value("beta")
+        return out
+
+
+def _bounds(model, ctl, p):
+    def ev(b):
+        return float(p[model.index("p", b)]) if isinstance(b, str) else float(b)
+    return ev(ctl.lower), ev(ctl.upper)
+
+
+class _Problem:
+    """Unknowns, equations and bounds of one trim."""
+
+    def __init__(self, model: Model, cond: Condition):
+        self.model, self.cond = model, cond
+        v = get_vehicle(model.vehicle)
+        self.vehicle = v
+        lat = math.radians(v.location[0]) if cond.lat is None else cond.lat
+        lon = math.radians(v.location[1]) if cond.lon is None else cond.lon
+        self.p = model.p0(**cond.params)
+        ctls = {c.prop: c for c in v.controls}
+        self.free_inputs = [n for n in model.inputs if n not in cond.fixed]
+        self.u_fixed = model.u0(**{k: v for k, v in cond.fixed.items() if k in model.inputs})
+        self.u_bounds = []
+        for n in self.free_inputs:
+            if n in ctls:
+                self.u_bounds.append(_bounds(model, ctls[n], self.p))
+            else:
+                var = model.variables[n]
+                self.u_bounds.append((var.lower if var.lower is not None else -np.inf,
+                                      var.upper if var.upper is not None else np.inf))
+        # system states whose derivative is identically zero at these
+        # parameters (a stuck actuator) are held, not solved for
+        nr = len(RIGID_STATES)
+        rng = np.random.default_rng(0)
+        samples = [np.array(model.f(rng.normal(size=len(model.states)) * 0.1,
+                                    rng.normal(size=len(model.inputs)) * 0.1, self.p)).reshape(-1)
+                   for _ in range(3)]
+        self.dyn = [k for k in range(nr, len(model.states)) if any(s[k] != 0.0 for s in samples)]
+        held = {k for k in range(nr, len(model.states))} - set(self.dyn)
+        rigid_free = [3, 4, 5, 6, 7, 9, 10, 11]     # u v w phi theta p q r
+        self.turn_unknown = cond.bank is not None
+        z = ca.SX.sym("z", len(rigid_free) + len(self.dyn) + len(self.free_inputs) + int(self.turn_unknown))
+        x = [ca.SX(0.0)] * len(model.states)
+        for i in held:
+            x[i] = ca.SX(float(cond.fixed.get(model.states[i], 0.0)))
+        x[0], x[1], x[2], x[8] = ca.SX(lat), ca.SX(lon), ca.SX(cond.altitude), ca.SX(cond.heading)
+        k = 0
+        for i in rigid_free:
+            x[i] = z[k]
+            k += 1
+        for i in self.dyn:
+            x[i] = z[k]
+            k += 1
+        x = ca.vertcat(*x)
+        u = [ca.SX(val) for val in self.u_fixed]
+        for n in self.free_inputs:
+            u[model.inputs.index(n)] = z[k]
+            k += 1
+        u = ca.vertcat(*u)
+        omega = z[k] if self.turn_unknown else ca.SX(cond.turn_rate or 0.0)
+        self.z, self.x_of_z, self.u_of_z = z, x, u
+        xdot = model.f(x, u, self.p)
+        out = model.output_function(["vt", "beta", "vn", "ve", "vd"])(x, u, self.p)
+        vt, beta, vn, ve, vd = (out[i] for i in range(5))
+        eqs, names = [], []
+        for i, s in ((3, "u"), (4, "v"), (5, "w"), (9, "p"), (10, "q"), (11, "r"), (6, "phi"), (7, "theta")):
+            eqs.append(xdot[i])
+            names.append(_EQ_LABEL[s])
+        eqs.append(xdot[8] - omega)
+        names.append(_EQ_LABEL["psi"])
+        for i in self.dyn:
+            eqs.append(xdot[i])
+            names.append(f"d/dt {model.states[i]}")
+        if cond.hover:
+            eqs += [vn, ve, vd]
+            names += ["north ground speed", "east ground speed", "vertical speed"]
+        else:
+            vg = ca.sqrt(vn * vn + ve * ve + vd * vd)
+            eqs += [vt - cond.airspeed, vd + vg * math.sin(cond.gamma)]
+            names += ["airspeed", "flight-path angle"]
+            if cond.sideslip is not None:
+                eqs.append(beta - cond.sideslip)
+                names.append("sideslip")
+            elif cond.bank is not None or cond.turn_rate is not None:
+                spec = model.specific_force_function()(x, u, self.p)
+                eqs.append(spec[1])
+                names.append("lateral specific force (coordination)")
+                if cond.bank is not None:
+                    eqs.append(x[6] - cond.bank)
+                    names.append("bank angle")
+            else:
+                eqs.append(beta)
+                names.append("sideslip")
+        self.g = ca.vertcat(*eqs)
+        self.names = names
+        if self.g.numel() != z.numel():
+            raise TrimError(f"trim of {model.vehicle} has {self.g.numel()} equations for {z.numel()} "
+                            f"unknowns: give or free inputs so that they match (free: {self.free_inputs})")
+        self.gfun = ca.Function("g", [z], [self.g])
+        self.xfun = ca.Function("xu", [z], [x, u])
+        self.alpha_fun = ca.Function("alpha", [z], [model.output_function(["alpha"])(x, u, self.p)])
+        self.lbz, self.ubz = self._z_bounds(len(rigid_free))
+
+    def _z_bounds(self, nr):
+        big = 1e3 if self.cond.hover else 3.0 * self.cond.airspeed + 50.0
+        lb = [-big, -big, -big, -1.4, -1.4, -2.0, -2.0, -2.0]
+        ub = [big, big, big, 1.4, 1.4, 2.0, 2.0, 2.0]
+        lb += [-np.inf] * len(self.dyn)
+        ub += [np.inf] * len(self.dyn)
+        lb += [b[0] for b in self.u_bounds]
+        ub += [b[1] for b in self.u_bounds]
+        if self.turn_unknown:
+            lb.append(-2.0)
+            ub.append(2.0)
+        return np.array(lb), np.array(ub)
+
+    def guess(self):
+        c = self.cond
+        z = []
+        if c.hover:
+            z += [0.0] * 8
+        else:
+            a0 = 0.05
+            z += [c.airspeed * math.cos(a0), 0.0, c.airspeed * math.sin(a0),
+                  c.bank or 0.0, a0 + c.gamma, 0.0, 0.0, 0.0]
+        z += [0.0] * len(self.dyn)
+        ctls = {ct.prop: ct for ct in self.vehicle.controls}
+        for n, (lo, hi) in zip(self.free_inputs, self.u_bounds):
+            g = ctls[n].guess if n in ctls and ctls[n].guess is not None else None
+            if g is None:
+                g = 0.5 * (lo + hi) if np.isfinite(lo) and np.isfinite(hi) else 0.0
+            z.append(g)
+        if self.turn_unknown:
+            z.append(9.80665 * math.tan(c.bank) / c.airspeed)
+        z = np.array(z)
+        # system states start at their equilibrium with the guessed inputs
+        return z
+
+    def within(self, z, tol=1e-9):
+        if np.any(z < self.lbz - tol) or np.any(z > self.ubz + tol):
+            return False
+        if not self.cond.hover:
+            lo, hi = self.vehicle.envelope.alpha
+            a = float(self.alpha_fun(z))
+            return lo <= a <= hi
+        return True
+
+
+def _newton(prob):
+    rf = ca.rootfinder("trim", "newton", ca.Function("g0", [prob.z, ca.SX.sym("d", 0)], [prob.g]),
+                       {"abstol": 1e-11, "max_iter": 60, "error_on_fail": False})
+    z = np.array(rf(prob.guess(), []), dtype=float).reshape(-1)
+    st = rf.stats()
+    return z, st.get("iter_count", st.get("n_iter", 0)), bool(st.get("success", False))
+
+
+def _ipopt(prob):
+    z = prob.z
+    obj = 0.5 * ca.sumsqr(prob.g)
+    nlp = {"x": z, "f": obj}
+    cons = []
+    lbg, ubg = [], []
+    if not prob.cond.hover:
+        lo, hi = prob.vehicle.envelope.alpha
+        cons.append(prob.model.output_function(["alpha"])(prob.x_of_z, prob.u_of_z, prob.p))
+        lbg.append(lo)
+        ubg.append(hi)
+    if cons:
+        nlp["g"] = ca.vertcat(*cons)
+    solver = ca.nlpsol("trim_ls", "ipopt", nlp, {
+        "ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-20, "ipopt.acceptable_tol": 1e-16,
+        "ipopt.max_iter": 300, "ipopt.sb": "yes"})
+    z0 = np.clip(prob.guess(), prob.lbz, prob.ubz)
+    args = {"x0": z0, "lbx": prob.lbz, "ubx": prob.ubz}
+    if cons:
+        args.update(lbg=lbg, ubg=ubg)
+    sol = solver(**args)
+    return np.array(sol["x"], dtype=float).reshape(-1), solver.stats().get("iter_count", 0)
+
+
+def _diagnose(prob, z, res):
+    bad = [(n, r) for n, r in zip(prob.names, res) if abs(r) > RESIDUAL_TOL * 1e3]
+    bad.sort(key=lambda t: -abs(t[1]))
+    parts = [f"{n} residual {r:.3g}" for n, r in bad[:4]]
+    limits = []
+    off = len(z) - len(prob.free_inputs) - int(prob.turn_unknown)
+    for k, n in enumerate(prob.free_inputs):
+        val, (lo, hi) = z[off + k], prob.u_bounds[k]
+        if abs(val - lo) < 1e-6 * max(1.0, abs(lo)):
+            limits.append(f"{n} at its lower limit {lo:g}")
+        elif abs(val - hi) < 1e-6 * max(1.0, abs(hi)):
+            limits.append(f"{n} at its upper limit {hi:g}")
+    msg = f"no trim of {prob.model.vehicle} for this condition: " + "; ".join(parts)
+    if limits:
+        msg += "; with " + ", ".join(limits)
+    hint = _lift_hint(prob, z) if not prob.cond.hover else None
+    if hint:
+        msg += f". {hint}"
+    return msg
+
+
+def _lift_hint(prob, z):
+    """Required against available lift coefficient, for fixed-wing trims."""
+    m = prob.model
+    c = m._c
+    if getattr(c, "aero_system", None) != "wind" or c.metrics["wingarea"] <= 0:
+        return None
+    x, u = (np.array(a, dtype=float).reshape(-1) for a in prob.xfun(z))
+    lift = m.lift_coefficient_function()
+    lo, hi = prob.vehicle.envelope.alpha
+    alphas = np.linspace(lo, hi, 61)
+    v = prob.cond.airspeed
+    cls = []
+    for a in alphas:
+        xa = x.copy()
+        xa[3], xa[4], xa[5] = v * math.cos(a), 0.0, v * math.sin(a)
+        cls.append(float(lift(xa, u, prob.p)))
+    k = int(np.argmax(cls))
+    weight = float(m.output_function(["inertia/weight-lbs"])(x, u, prob.p))
+    qs = float(m.output_function(["qbar"])(x, u, prob.p)) * c.metrics["wingarea"] * 0.3048**2
+    cl_req = weight * math.cos(prob.cond.gamma) / qs
+    if cl_req > cls[k]:
+        return (f"Required lift coefficient {cl_req:.2f} is above the maximum {cls[k]:.2f} "
+                f"(at alpha {math.degrees(alphas[k]):.1f} deg) at {v:.1f} m/s: below the stall speed")
+    return None
+
+
+def trim(model, condition=None, **kwargs):
+    """Trim `model` for `condition`.
+
+    Parameters
+    ----------
+    model : Model or str
+        A compiled model, or a vehicle name (compiled with its controls).
+    condition : Condition, optional
+        The flight condition; keyword arguments build one if omitted
+        (e.g. ``trim("QballX4", hover=True, altitude=1.0)``).
+
+    Returns
+    -------
+    TrimResult
+
+    Raises
+    ------
+    TrimError
+        If no trim satisfies the equations within the limits; the message
+        names the equations left unmet, the controls at their limits and,
+        for fixed-wing aircraft below the stall speed, the required and
+        maximum lift coefficients.
+
+    Examples
+    --------
+    >>> r = trim("QballX4", hover=True, altitude=1.0)
+    >>> round(r.inputs["fcs/rotor[1]/pwm-cmd"], 4)
+    0.0286
+    """
+    if isinstance(model, str):
+        model = load(model)
+    cond = condition if condition is not None else Condition(**kwargs)
+    cond.validate()
+    t0 = time.perf_counter()
+    prob = _Problem(model, cond)
+    z, iters, ok = _newton(prob)
+    solver = "newton"
+    res = np.array(prob.gfun(z), dtype=float).reshape(-1) if np.all(np.isfinite(z)) else np.full(len(prob.names), np.inf)
+    if not (ok and np.max(np.abs(res)) < RESIDUAL_TOL and prob.within(z)):
+        z, iters = _ipopt(prob)
+        solver = "ipopt"
+        res = np.array(prob.gfun(z), dtype=float).reshape(-1)
+    elapsed = time.perf_counter() - t0
+    x, u = (np.array(a, dtype=float).reshape(-1) for a in prob.xfun(z))
+    result = TrimResult(model, cond, x, u, prob.p, dict(zip(prob.names, map(float, res))),
+                        bool(np.max(np.abs(res)) < RESIDUAL_TOL), solver, int(iters), elapsed)
+    if not result.success:
+        raise TrimError(_diagnose(prob, z, res), result.residuals, result)
+    heights = model.contact_heights(x, prob.p)
+    if heights.size and heights.min() < 0:
+        result.success = False
+        raise TrimError(f"trim of {model.vehicle} puts a ground contact {-heights.min():.3f} m below "
+                        "the terrain: the compiled model is airborne only", result.residuals, result)
+    return result
