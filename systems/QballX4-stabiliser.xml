@@ -3,6 +3,8 @@
   Qball-X4 on-board stabiliser: altitude hold and attitude hold, written in
   JSBSim XML so that a plain `jsbsim` script run can fly the vehicle.
 
+  role="flight-control" marks it as an on-board law: the CasADi back end
+  leaves it out of a bare-airframe model (afcs.model.load(..., bare=True)).
   Engage with ap/qballx4/engage = 1; it then drives the four PWM commands
   (systems/QballX4-motors.xml selects it as the command source). Inputs:
     ap/qballx4/altitude-setpoint-m   height of the centre of mass above ground
@@ -23,7 +25,7 @@
   The roll and pitch integrators trim out a rotor fault's moment; the
   altitude integrator trims out a thrust loss.
 -->
-<system name="QballX4-stabiliser">
+<system name="QballX4-stabiliser" role="flight-control">
   <property value="0">ap/qballx4/altitude-setpoint-m</property>
   <property value="0">ap/qballx4/phi-setpoint-rad</property>
   <property value="0">ap/qballx4/theta-setpoint-rad</property>

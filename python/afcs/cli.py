@@ -1,4 +1,4 @@
-"""The ``afcs`` command: list, run, bench, demo.
+"""The ``afcs`` command: list, run, bench, demo, check, trim, linearize.
 
 Bad input (unknown names, parameters, values) exits with status 2 and a
 one-line message on stderr; ``run --strict`` exits 1 when a criterion fails.
@@ -156,6 +156,149 @@ def cmd_bench(args):
     return 0
 
 
+def _assignments(items, what):
+    out = {}
+    for item in items or ():
+        name, sep, value = item.partition("=")
+        if not sep:
+            raise _Usage(f"{what} {item!r}: expected NAME=VALUE")
+        try:
+            out[name.strip()] = float(value)
+        except ValueError:
+            raise _Usage(f"{what} {item!r}: {value!r} is not a number") from None
+    return out
+
+
+def _condition(args, model):
+    """A trim Condition from the command-line options (SI)."""
+    from .model.trim import Condition, true_airspeed
+    from .sim.vehicles import get_vehicle
+
+    v = get_vehicle(model.vehicle)
+    speeds = [o for o in ("kcas", "tas", "mach") if getattr(args, o) is not None]
+    if len(speeds) > 1:
+        raise _Usage("give one of --kcas, --tas and --mach")
+    hover = args.hover or (not speeds and v.rotorcraft)
+    if not hover and not speeds:
+        raise _Usage(f"{model.vehicle} needs a speed: --kcas, --tas or --mach (or --hover)")
+    alt = args.alt if args.alt is not None else (1.0 if hover else 500.0)
+    tas = None
+    if not hover:
+        tas = (args.tas if args.tas is not None else
+               true_airspeed(alt, kcas=args.kcas) if args.kcas is not None else true_airspeed(alt, mach=args.mach))
+    params = _assignments(args.fail, "--fail")
+    sets = _assignments(args.set, "--set")
+    fixed = {}
+    for name, val in sets.items():
+        if name in model.inputs or name in model.states:
+            fixed[name] = val
+        elif name in model.params:
+            params[name] = val
+        else:
+            raise _Usage(f"--set {name}: not an input, state or parameter of {model.vehicle}")
+    for name in params:
+        if name not in model.params:
+            raise _Usage(f"--fail {name}: not a parameter of {model.vehicle}")
+    rad = math.radians
+    return Condition(airspeed=tas, altitude=alt, gamma=rad(args.gamma), hover=hover,
+                     bank=None if args.bank is None else rad(args.bank),
+                     sideslip=None if args.sideslip is None else rad(args.sideslip),
+                     heading=rad(args.heading),
+                     lat=None if args.lat is None else rad(args.lat),
+                     lon=None if args.lon is None else rad(args.lon), params=params, fixed=fixed)
+
+
+def _load_model(args, inputs=None):
+    from .model import load
+
+    return load(args.vehicle, inputs=inputs, bare=getattr(args, "bare", False))
+
+
+def _trim_or_fail(args, model):
+    from .model import TrimError, trim
+
+    try:
+        return trim(model, _condition(args, model)), None
+    except TrimError as exc:
+        return None, exc
+
+
+def cmd_check(args):
+    from .model import check
+
+    res = check(args.vehicle, n=args.n, seed=args.seed)
+    if args.json:
+        print(json.dumps(_jsonable({k: (float(v) if isinstance(v, float) else v)
+                                    for k, v in res.to_dict().items()}), indent=2, default=float))
+    else:
+        print(f"{res.vehicle}: {res.n} random states; forces and moments max relative difference "
+              f"{res.max_relative_error:.2e}, max absolute {res.max_absolute_error:.2e} N|N m; "
+              f"accelerations {res.max_acceleration_error:.2e} -> {'PASS' if res.passed else 'FAIL'}")
+    return 0 if res.passed else 1
+
+
+def cmd_trim(args):
+    model = _load_model(args)
+    res, err = _trim_or_fail(args, model)
+    if err is not None:
+        if args.json:
+            print(json.dumps(_jsonable({"success": False, "reason": err.reason,
+                                        "residuals": err.residuals}), indent=2))
+        else:
+            print(f"afcs: no trim: {err.reason}", file=sys.stderr)
+        return 1
+    if args.json:
+        print(json.dumps(_jsonable(res.to_dict()), indent=2))
+    else:
+        print(f"{model.vehicle} trimmed by {res.solver} in {res.time_s * 1000:.1f} ms "
+              f"(largest residual {max(abs(r) for r in res.residuals.values()):.1e})")
+        for name, val in res.inputs.items():
+            print(f"  {name:<40} {val: .6g} {model.variables[name].unit}")
+        for name, val in res.state.items():
+            print(f"  {name:<40} {val: .6g} {model.variables[name].unit}")
+    return 0
+
+
+def _names(text):
+    return [t.strip() for t in text.split(",") if t.strip()] if text else None
+
+
+def cmd_linearize(args):
+    import numpy as np
+
+    from .model import linearize, modes
+
+    inputs = _names(args.inputs)
+    model = _load_model(args)
+    res, err = _trim_or_fail(args, model)
+    if err is not None:
+        print(f"afcs: no trim: {err.reason}", file=sys.stderr)
+        return 1
+    try:
+        sys_ = linearize(res, inputs=inputs, outputs=_names(args.outputs), states=_names(args.states))
+    except KeyError as exc:
+        raise _Usage(str(exc)) from None
+    ms = modes(sys_)
+    if args.json:
+        out = {"vehicle": model.vehicle, "states": list(sys_.state_labels), "inputs": list(sys_.input_labels),
+               "outputs": list(sys_.output_labels), "A": np.asarray(sys_.A).tolist(),
+               "B": np.asarray(sys_.B).tolist(), "C": np.asarray(sys_.C).tolist(),
+               "D": np.asarray(sys_.D).tolist(), "modes": [m.to_dict() for m in ms],
+               "trim": res.to_dict()}
+        print(json.dumps(_jsonable(out), indent=2))
+        return 0
+    print(f"{model.vehicle}{' (bare airframe)' if model.bare else ''}: {len(sys_.state_labels)} states, "
+          f"{len(sys_.input_labels)} inputs, {len(sys_.output_labels)} outputs")
+    if True:  # the modes are the text report
+        print(f"  {'eigenvalue':>24}  {'freq rad/s':>10}  {'damping':>8}  {'tau s':>9}  dominant states")
+        for m in ms:
+            ev = f"{m.eigenvalue.real:.4g}{m.eigenvalue.imag:+.4g}j"
+            damp = "" if m.damping is None else f"{m.damping:.3f}"
+            tau = "" if m.time_constant_s is None else f"{m.time_constant_s:.3g}"
+            print(f"  {ev:>24}  {m.frequency_rad_s:10.4g}  {damp:>8}  {tau:>9}  {', '.join(m.dominant_states)}")
+    return 0
+
+
 def cmd_demo(args):
     """The main job: the square fault-free and with the 18 % thrust loss, compared."""
     from .scenarios import get_scenario
@@ -203,6 +346,40 @@ def build_parser():
     s = sub.add_parser("demo", help="the main job: qballx4-square with and without the fault")
     s.add_argument("--out", default="out/demo", metavar="DIR")
     s.set_defaults(func=cmd_demo)
+
+    s = sub.add_parser("check", help="JSBSim against the compiled CasADi model at random states")
+    s.add_argument("vehicle")
+    s.add_argument("--n", type=int, default=20, help="number of random states")
+    s.add_argument("--seed", type=int, default=0)
+    s.add_argument("--json", action="store_true")
+    s.set_defaults(func=cmd_check)
+
+    for name, func, helptext in (("trim", cmd_trim, "trim a vehicle on the compiled model"),
+                                 ("linearize", cmd_linearize, "exact linear model and modes at a trim")):
+        s = sub.add_parser(name, help=helptext)
+        s.add_argument("vehicle")
+        s.add_argument("--alt", type=float, help="height above the ellipsoid, m (1 m hover, 500 m flight)")
+        s.add_argument("--kcas", type=float, help="calibrated airspeed, kt")
+        s.add_argument("--tas", type=float, help="true airspeed, m/s")
+        s.add_argument("--mach", type=float, help="Mach number")
+        s.add_argument("--gamma", type=float, default=0.0, help="flight-path angle, deg")
+        s.add_argument("--bank", type=float, help="bank angle of a coordinated turn, deg")
+        s.add_argument("--sideslip", type=float, help="sideslip of a steady sideslip, deg")
+        s.add_argument("--heading", type=float, default=0.0, help="true heading, deg")
+        s.add_argument("--lat", type=float, help="geodetic latitude, deg")
+        s.add_argument("--lon", type=float, help="longitude, deg")
+        s.add_argument("--hover", action="store_true", help="hover (rotorcraft)")
+        s.add_argument("--fail", action="append", metavar="CHANNEL=VALUE", help="failure channel (SI)")
+        s.add_argument("--set", action="append", metavar="PROPERTY=VALUE",
+                       help="parameter (mass, wind...) or input held fixed (SI)")
+        s.add_argument("--bare", action="store_true", help="leave out the flight-control systems")
+        s.add_argument("--json", action="store_true")
+        if name == "linearize":
+            s.add_argument("--inputs", help="comma-separated inputs (default: the vehicle's controls)")
+            s.add_argument("--outputs", help="comma-separated outputs (default: the states)")
+            s.add_argument("--states", help="comma-separated states to keep (default: all)")
+            s.add_argument("--modes", action="store_true", help="print the modes (the default text output)")
+        s.set_defaults(func=func)
     return p
 
 

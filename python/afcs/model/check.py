@@ -149,8 +149,8 @@ def check(vehicle, n=20, seed=0, steps=5, dt=1.0 / 120.0):
         fdm["ic/h-sl-ft"] = st["h"] / FT
         for a in "uvw":
             fdm[f"ic/{a}-fps"] = st[a] / FT
-        for a in ("phi", "theta", "psi"):
-            fdm[f"ic/{a}-rad"] = st[a]
+        for a, prop in (("phi", "ic/phi-rad"), ("theta", "ic/theta-rad"), ("psi", "ic/psi-true-rad")):
+            fdm[prop] = st[a]
         for a in "pqr":
             fdm[f"ic/{a}-rad_sec"] = st[a]
         # failure channels with a declared range: random within it
@@ -215,3 +215,44 @@ def check(vehicle, n=20, seed=0, steps=5, dt=1.0 / 120.0):
                     worst = {"state": k, "quantity": f"{label}[{'xyz'[axis]}]", "jsbsim": a[axis],
                              "compiled": b[axis]}
     return CheckResult(vehicle, n, rel_max, abs_max, acc_max, worst, not failed)
+
+
+def jsbsim_at(trim, dt=1.0 / 120.0):
+    """A JSBSim instance started at a trim's state, inputs and parameters.
+
+    Parameters
+    ----------
+    trim : afcs.model.TrimResult
+    dt : float
+        JSBSim time step, s.
+
+    Returns
+    -------
+    jsbsim.FGFDMExec
+        After ``run_ic``: actuators and lags start at their trimmed values.
+    """
+    model = trim.model
+    fdm = _fdm(model.vehicle, dt)
+    pm = fdm.get_property_manager()
+    st = trim.state
+    fdm["ic/lat-geod-rad"], fdm["ic/long-gc-rad"] = st["lat"], st["lon"]
+    fdm["ic/h-sl-ft"] = st["h"] / FT
+    for a in "uvw":
+        fdm[f"ic/{a}-fps"] = st[a] / FT
+    for a, prop in (("phi", "ic/phi-rad"), ("theta", "ic/theta-rad"), ("psi", "ic/psi-true-rad")):
+        fdm[prop] = st[a]
+    for a in "pqr":
+        fdm[f"ic/{a}-rad_sec"] = st[a]
+    for names, vals in ((model.inputs, trim.u), (model.params, trim.p)):
+        for n, val in zip(names, vals):
+            node = pm.get_node(n, False)
+            if node is not None and model.variables[n].role not in ("mass", "wind"):
+                node.set_double_value(val / model.variables[n].scale)
+    fdm.set_trim_status(True)
+    fdm.run_ic()
+    fdm.set_trim_status(False)
+    for d, k in (("north", "atmosphere/wind-north-fps"), ("east", "atmosphere/wind-east-fps"),
+                 ("down", "atmosphere/wind-down-fps")):
+        if k in model.params:
+            fdm[k] = trim.p[model.index("p", k)] / FT
+    return fdm

@@ -330,7 +330,9 @@ class Compiler:
                 continue
             else:
                 raise CompileError(f"mass_balance element <{c.tag}> is not supported", c)
-        s = -1.0 if neg else 1.0
+        # JSBSim's default (negated_crossproduct_inertia true): the XML gives
+        # the tensor's off-diagonal entries, ixz = -integral(x z dm).
+        s = 1.0 if neg else -1.0
         base_j = ca.SX(ca.DM([[vals["ixx"], s * vals["ixy"], s * vals["ixz"]],
                               [s * vals["ixy"], vals["iyy"], s * vals["iyz"]],
                               [s * vals["ixz"], s * vals["iyz"], vals["izz"]]]))
@@ -703,11 +705,16 @@ class Compiler:
             return self._clip(node, y)
 
         if node.find("lag") is None:
-            # No lag: the continuous actuator follows its command; a rate
+            # No lag: the output is the command. Its state is the last
+            # position before a fail_stuck, tracking the command within one
+            # time step; it is seen only when the actuator sticks. A rate
             # limit acts only on large, fast commands and is left out here.
             if node.findall("rate_limit"):
                 self.excluded.append(f"rate limit of actuator {name!r} without lag ({node.file}:{node.line})")
-            self._algebraic(node, lambda: post(commanded()))
+            stuck = mal["fail_stuck"] != 0
+            self._dynamic(
+                node, lambda s: ca.if_else(stuck, 0.0, (commanded() - s[0]) / self.get("simulation/dt")),
+                lambda s: post(ca.if_else(stuck, s[0], commanded())))
             return
 
         def deriv(s):
@@ -894,8 +901,8 @@ class Compiler:
             "inertia/cg-x-in": lambda: self.cg_in[0], "inertia/cg-y-in": lambda: self.cg_in[1],
             "inertia/cg-z-in": lambda: self.cg_in[2],
             "inertia/ixx-slugs_ft2": lambda: self.J[0, 0], "inertia/iyy-slugs_ft2": lambda: self.J[1, 1],
-            "inertia/izz-slugs_ft2": lambda: self.J[2, 2], "inertia/ixy-slugs_ft2": lambda: -self.J[0, 1],
-            "inertia/ixz-slugs_ft2": lambda: -self.J[0, 2], "inertia/iyz-slugs_ft2": lambda: -self.J[1, 2],
+            "inertia/izz-slugs_ft2": lambda: self.J[2, 2], "inertia/ixy-slugs_ft2": lambda: self.J[0, 1],
+            "inertia/ixz-slugs_ft2": lambda: self.J[0, 2], "inertia/iyz-slugs_ft2": lambda: self.J[1, 2],
             "simulation/dt": lambda: self._free("simulation/dt", default=self.dt, role="environment"),
         }
         for k, v in getattr(self, "builtins_metrics", {}).items():

@@ -21,6 +21,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..sim.vehicles import get_vehicle
+from . import planet
 from .compiler import RIGID_STATES
 from .errors import TrimError
 from .model import Model, load
@@ -290,7 +291,7 @@ class _Problem:
 
 def _newton(prob):
     rf = ca.rootfinder("trim", "newton", ca.Function("g0", [prob.z, ca.SX.sym("d", 0)], [prob.g]),
-                       {"abstol": 1e-11, "max_iter": 60, "error_on_fail": False})
+                       {"abstol": 1e-11, "max_iter": 60, "error_on_fail": False, "show_eval_warnings": False})
     z = np.array(rf(prob.guess(), []), dtype=float).reshape(-1)
     st = rf.stats()
     return z, st.get("iter_count", st.get("n_iter", 0)), bool(st.get("success", False))
@@ -298,10 +299,15 @@ def _newton(prob):
 
 def _ipopt(prob):
     z = prob.z
-    obj = 0.5 * ca.sumsqr(prob.g)
+    # force and moment balances (and system states) are minimised in the
+    # least-squares sense; the kinematic conditions are held exactly, so the
+    # residuals left say which balance cannot be met
+    dyn = [i for i, n in enumerate(prob.names) if "balance" in n or n.startswith("d/dt")]
+    kin = [i for i in range(len(prob.names)) if i not in dyn]
+    obj = 0.5 * ca.sumsqr(prob.g[dyn])
     nlp = {"x": z, "f": obj}
-    cons = []
-    lbg, ubg = [], []
+    cons = [prob.g[kin]] if kin else []
+    lbg, ubg = [0.0] * len(kin), [0.0] * len(kin)
     if not prob.cond.hover:
         lo, hi = prob.vehicle.envelope.alpha
         cons.append(prob.model.output_function(["alpha"])(prob.x_of_z, prob.u_of_z, prob.p))
@@ -311,7 +317,7 @@ def _ipopt(prob):
         nlp["g"] = ca.vertcat(*cons)
     solver = ca.nlpsol("trim_ls", "ipopt", nlp, {
         "ipopt.print_level": 0, "print_time": False, "ipopt.tol": 1e-20, "ipopt.acceptable_tol": 1e-16,
-        "ipopt.max_iter": 300, "ipopt.sb": "yes"})
+        "ipopt.max_iter": 300, "ipopt.sb": "yes", "show_eval_warnings": False})
     z0 = np.clip(prob.guess(), prob.lbz, prob.ubz)
     args = {"x0": z0, "lbx": prob.lbz, "ubx": prob.ubz}
     if cons:
@@ -421,3 +427,28 @@ def trim(model, condition=None, **kwargs):
         raise TrimError(f"trim of {model.vehicle} puts a ground contact {-heights.min():.3f} m below "
                         "the terrain: the compiled model is airborne only", result.residuals, result)
     return result
+
+
+def true_airspeed(altitude, kcas=None, mach=None):
+    """True airspeed (m/s) from calibrated airspeed (kt) or Mach at `altitude` (m).
+
+    Standard day, subsonic compressible pitot relation (as JSBSim's
+    ``velocities/vc-kts``).
+
+    Examples
+    --------
+    >>> round(true_airspeed(0.0, kcas=100.0), 3)
+    51.444
+    """
+    t, p, rho, a = (float(v) for v in _atm(altitude / 0.3048))
+    if mach is not None:
+        return mach * a * 0.3048
+    t0, p0, rho0, a0 = planet.sea_level()
+    vc = kcas * 1.68781
+    qc = p0 * ((1.0 + 0.2 * (vc / a0) ** 2) ** 3.5 - 1.0)
+    m = math.sqrt(5.0 * ((qc / p + 1.0) ** (2.0 / 7.0) - 1.0))
+    return m * a * 0.3048
+
+
+def _atm(h_ft):
+    return [ca.evalf(v) for v in planet.atmosphere(ca.SX(h_ft))]

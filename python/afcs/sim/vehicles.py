@@ -146,6 +146,19 @@ VEHICLES = {
             rotorcraft=True,
             location=(45.4972, -73.5790),
         ),
+        Vehicle(
+            name="Aerosonde",
+            description="Aerosonde small UAV, Beard and McLain (2012) table E.2",
+            controls=(
+                Control("fcs/elevator-cmd-norm", -1.0, 1.0, 0.0),
+                Control("fcs/aileron-cmd-norm", -1.0, 1.0, 0.0),
+                Control("fcs/rudder-cmd-norm", -1.0, 1.0, 0.0),
+                Control("fcs/throttle-cmd-norm", 0.0, 1.0, 0.4),
+            ),
+            envelope=Envelope(airspeed=(12.0, 35.0), altitude=(100.0, 3000.0), alpha=(-0.3, 0.47),
+                              beta=(-0.3, 0.3), attitude=0.8, rate=1.0, wind=5.0),
+            location=(40.25, -111.65),
+        ),
     )
 }
 
