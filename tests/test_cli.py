@@ -18,7 +18,7 @@ def test_list_json(capsys):
     assert main(["list", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert set(data) == {"vehicles", "scenarios", "failure_channels"}
-    assert [v["name"] for v in data["vehicles"]] == ["QballX4"]
+    assert {v["name"] for v in data["vehicles"]} == {"QballX4", "Aerosonde"}
     sq = {s["name"]: s for s in data["scenarios"]}["qballx4-square"]
     loss = {p["name"]: p for p in sq["parameters"]}["loss"]
     assert loss["default"] == 0.0 and loss["min"] == 0.0 and loss["max"] == 1.0 and loss["type"] == "float"
@@ -72,3 +72,28 @@ def test_bench_json():
     assert set(data) >= {"raw_steps_per_s", "closed_loop_steps_per_s", "ratio"}
     assert data["raw_steps_per_s"] > 0 and 0 < data["ratio"]
     assert data["ratio"] == pytest.approx(data["closed_loop_steps_per_s"] / data["raw_steps_per_s"])
+
+
+def test_check_trim_linearize_json(capsys):
+    assert main(["check", "QballX4", "--n", "3", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["max_relative_error"] < 1e-9
+    assert main(["trim", "QballX4", "--hover", "--alt", "1", "--fail", "failures/rotor[4]/effectiveness=0.75",
+                 "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] and set(out) >= {"state", "inputs", "residuals", "time_s"}
+    assert out["inputs"]["fcs/rotor[4]/pwm-cmd"] > out["inputs"]["fcs/rotor[3]/pwm-cmd"]
+    assert main(["linearize", "Aerosonde", "--kcas", "50", "--alt", "1000", "--json"]) == 0
+    modes = json.loads(capsys.readouterr().out)["modes"]
+    assert {"eigenvalue", "frequency_rad_s", "damping", "time_constant_s", "dominant_states"} <= set(modes[0])
+
+
+def test_trim_without_solution_exits_1(capsys):
+    assert main(["trim", "Aerosonde", "--tas", "9", "--json"]) == 1
+    out = json.loads(capsys.readouterr().out)
+    assert out["success"] is False and "stall" in out["reason"]
+
+
+def test_trim_bad_input_exits_2(capsys):
+    assert main(["trim", "Aerosonde"]) == 2           # no speed
+    assert main(["trim", "QballX4", "--fail", "failures/nothing=1"]) == 2
+    assert "not a parameter" in capsys.readouterr().err

@@ -53,3 +53,92 @@ def bench(duration=30.0, repeat=3):
         sim.run(duration)
         closed = max(closed, steps / (time.perf_counter() - t0))
     return BenchResult(raw, closed, closed / raw, steps)
+
+
+@dataclass(frozen=True)
+class TrimBenchResult:
+    """Trim speed and outcome over a grid of conditions.
+
+    Attributes
+    ----------
+    rows : list of dict
+        Per condition: vehicle, condition, outcome (``"trim"`` or
+        ``"TrimError"``), median and max time of the CasADi trim (ms), and
+        JSBSim FGTrim's outcome and time where FGTrim applies.
+    """
+
+    rows: list
+
+    def summary(self):
+        ours = [r for r in self.rows]
+        ok = [r for r in ours if r["outcome"] == "trim"]
+        fg = [r for r in ours if r.get("fgtrim") is not None]
+        return {"conditions": len(ours), "trimmed": len(ok), "trim_error": len(ours) - len(ok),
+                "median_ms_max": max(r["median_ms"] for r in ours),
+                "fgtrim_conditions": len(fg), "fgtrim_success": sum(r["fgtrim"] == "trim" for r in fg)}
+
+    def to_dict(self):
+        return {"summary": self.summary(), "rows": self.rows}
+
+
+def _fgtrim(cond):
+    """JSBSim's own full trim of the Aerosonde at `cond`; (outcome, ms)."""
+    import jsbsim
+
+    from .root import jsbsim_root
+    fdm = jsbsim.FGFDMExec(str(jsbsim_root()))
+    fdm.set_debug_level(0)
+    fdm.load_model("Aerosonde")
+    fdm["ic/h-sl-ft"] = cond["altitude"] / 0.3048
+    fdm["ic/vt-fps"] = cond["airspeed"] / 0.3048
+    fdm["ic/gamma-rad"] = cond.get("gamma", 0.0)
+    fdm.run_ic()
+    t0 = time.perf_counter()
+    try:
+        fdm["simulation/do_simple_trim"] = 1
+        outcome = "trim"
+    except Exception:     # jsbsim.TrimFailureError and friends
+        outcome = "failed"
+    return outcome, (time.perf_counter() - t0) * 1000.0
+
+
+def bench_trim(repeat=20):
+    """Median time of `repeat` trims over a grid, with JSBSim's FGTrim beside it.
+
+    Returns
+    -------
+    TrimBenchResult
+    """
+    import math
+    import statistics
+
+    from .model import TrimError, load, trim
+
+    grid = []
+    for v in (14.0, 18.0, 25.0, 32.0):
+        for h in (100.0, 1500.0, 3000.0):
+            for extra in ({}, {"gamma": math.radians(3.0)}, {"bank": math.radians(30.0)}):
+                grid.append(("Aerosonde", dict(airspeed=v, altitude=h, **extra)))
+    for h in (1.0, 10.0):
+        for fail in ({}, {"failures/rotor[4]/effectiveness": 0.75}, {"failures/rotors/effectiveness": 0.8},
+                     {"failures/rotor[1]/effectiveness": 0.5}):
+            grid.append(("QballX4", dict(hover=True, altitude=h, params=fail)))
+    models = {name: load(name) for name in ("Aerosonde", "QballX4")}
+    rows = []
+    for name, cond in grid:
+        times, outcome, reason = [], "trim", ""
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            try:
+                trim(models[name], **cond)
+            except TrimError as exc:
+                outcome, reason = "TrimError", exc.reason
+            times.append((time.perf_counter() - t0) * 1000.0)
+        row = {"vehicle": name, "condition": {k: v for k, v in cond.items()}, "outcome": outcome,
+               "median_ms": statistics.median(times), "max_ms": max(times), "reason": reason}
+        if name == "Aerosonde" and "bank" not in cond:
+            row["fgtrim"], row["fgtrim_ms"] = _fgtrim(cond)
+        else:
+            row["fgtrim"] = None    # FGTrim cannot trim a hover nor this turn setup
+        rows.append(row)
+    return TrimBenchResult(rows)

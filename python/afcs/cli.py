@@ -144,8 +144,20 @@ def _print_verdicts(result, out):
 
 
 def cmd_bench(args):
-    from .bench import bench
+    from .bench import bench, bench_trim
 
+    if args.trim:
+        tr = bench_trim(repeat=args.repeat)
+        if args.json:
+            print(json.dumps(_jsonable(tr.to_dict()), indent=2))
+            return 0
+        print(f"{'vehicle':<10} {'condition':<58} {'outcome':<10} {'median ms':>9} {'max ms':>8}  FGTrim")
+        for r in tr.rows:
+            cond = ", ".join(f"{k}={v:.3g}" if isinstance(v, float) else f"{k}={v}" for k, v in r["condition"].items())
+            print(f"{r['vehicle']:<10} {cond[:58]:<58} {r['outcome']:<10} {r['median_ms']:9.1f} {r['max_ms']:8.1f}  "
+                  f"{r['fgtrim'] or 'n/a'}")
+        print(tr.summary())
+        return 0
     res = bench(duration=args.duration)
     if args.json:
         print(json.dumps(res.to_dict(), indent=2))
@@ -342,6 +354,8 @@ def build_parser():
     s = sub.add_parser("bench", help="steps/s of raw JSBSim and of a closed-loop Simulation")
     s.add_argument("--json", action="store_true")
     s.add_argument("--duration", type=float, default=30.0, help="simulated seconds per run")
+    s.add_argument("--trim", action="store_true", help="trim speed and success over a grid, beside FGTrim")
+    s.add_argument("--repeat", type=int, default=20, help="trims per condition (median reported)")
     s.set_defaults(func=cmd_bench)
     s = sub.add_parser("demo", help="the main job: qballx4-square with and without the fault")
     s.add_argument("--out", default="out/demo", metavar="DIR")
