@@ -301,13 +301,13 @@ def cmd_linearize(args):
         return 0
     print(f"{model.vehicle}{' (bare airframe)' if model.bare else ''}: {len(sys_.state_labels)} states, "
           f"{len(sys_.input_labels)} inputs, {len(sys_.output_labels)} outputs")
-    if True:  # the modes are the text report
-        print(f"  {'eigenvalue':>24}  {'freq rad/s':>10}  {'damping':>8}  {'tau s':>9}  dominant states")
-        for m in ms:
-            ev = f"{m.eigenvalue.real:.4g}{m.eigenvalue.imag:+.4g}j"
-            damp = "" if m.damping is None else f"{m.damping:.3f}"
-            tau = "" if m.time_constant_s is None else f"{m.time_constant_s:.3g}"
-            print(f"  {ev:>24}  {m.frequency_rad_s:10.4g}  {damp:>8}  {tau:>9}  {', '.join(m.dominant_states)}")
+    # the text report is the modes table (--modes asks for it explicitly)
+    print(f"  {'eigenvalue':>24}  {'freq rad/s':>10}  {'damping':>8}  {'tau s':>9}  dominant states")
+    for m in ms:
+        ev = f"{m.eigenvalue.real:.4g}{m.eigenvalue.imag:+.4g}j"
+        damp = "" if m.damping is None else f"{m.damping:.3f}"
+        tau = "" if m.time_constant_s is None else f"{m.time_constant_s:.3g}"
+        print(f"  {ev:>24}  {m.frequency_rad_s:10.4g}  {damp:>8}  {tau:>9}  {', '.join(m.dominant_states)}")
     return 0
 
 
