@@ -70,11 +70,11 @@ class TrimBenchResult:
     rows: list
 
     def summary(self):
-        ours = [r for r in self.rows]
-        ok = [r for r in ours if r["outcome"] == "trim"]
-        fg = [r for r in ours if r.get("fgtrim") is not None]
-        return {"conditions": len(ours), "trimmed": len(ok), "trim_error": len(ours) - len(ok),
-                "median_ms_max": max(r["median_ms"] for r in ours),
+        rows = self.rows
+        ok = [r for r in rows if r["outcome"] == "trim"]
+        fg = [r for r in rows if r.get("fgtrim") is not None]
+        return {"conditions": len(rows), "trimmed": len(ok), "trim_error": len(rows) - len(ok),
+                "median_ms_max": max(r["median_ms"] for r in rows),
                 "fgtrim_conditions": len(fg), "fgtrim_success": sum(r["fgtrim"] == "trim" for r in fg)}
 
     def to_dict(self):
@@ -86,11 +86,13 @@ def _fgtrim(cond):
     import jsbsim
 
     from .root import jsbsim_root
+    from .units import FT
+
     fdm = jsbsim.FGFDMExec(str(jsbsim_root()))
     fdm.set_debug_level(0)
     fdm.load_model("Aerosonde")
-    fdm["ic/h-sl-ft"] = cond["altitude"] / 0.3048
-    fdm["ic/vt-fps"] = cond["airspeed"] / 0.3048
+    fdm["ic/h-sl-ft"] = cond["altitude"] / FT
+    fdm["ic/vt-fps"] = cond["airspeed"] / FT
     fdm["ic/gamma-rad"] = cond.get("gamma", 0.0)
     fdm.run_ic()
     t0 = time.perf_counter()

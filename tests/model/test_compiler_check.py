@@ -1,7 +1,5 @@
 """The compiled CasADi model against JSBSim: forces, moments, accelerations, errors."""
 
-import math
-from pathlib import Path
 
 import numpy as np
 import pytest

@@ -85,6 +85,27 @@ def _fdm(vehicle, dt):
     return fdm
 
 
+# JSBSim initial-condition property and factor from the SI rigid state.
+_IC = (("lat", "ic/lat-geod-rad", 1.0), ("lon", "ic/long-gc-rad", 1.0), ("h", "ic/h-sl-ft", FT),
+       ("u", "ic/u-fps", FT), ("v", "ic/v-fps", FT), ("w", "ic/w-fps", FT),
+       ("phi", "ic/phi-rad", 1.0), ("theta", "ic/theta-rad", 1.0), ("psi", "ic/psi-true-rad", 1.0),
+       ("p", "ic/p-rad_sec", 1.0), ("q", "ic/q-rad_sec", 1.0), ("r", "ic/r-rad_sec", 1.0))
+
+
+def set_initial_state(fdm, state):
+    """Write a rigid state (SI dict, :data:`RIGID_STATES` names) as JSBSim's IC.
+
+    The IC properties are bound as nodes, so a mistyped name raises instead
+    of creating a property JSBSim would ignore.
+    """
+    pm = fdm.get_property_manager()
+    for name, prop, unit in _IC:
+        node = pm.get_node(prop, False)
+        if node is None:
+            raise KeyError(f"JSBSim has no initial-condition property {prop!r}")
+        node.set_double_value(state[name] / unit)
+
+
 def _sample_state(rng, env, lat0, lon0):
     vt = rng.uniform(*env.airspeed)
     alpha, beta = rng.uniform(*env.alpha), rng.uniform(*env.beta)
@@ -145,14 +166,7 @@ def check(vehicle, n=20, seed=0, steps=5, dt=1.0 / 120.0):
     worst, failed = {}, False
     for k in range(n):
         st = _sample_state(rng, v.envelope, *v.location)
-        fdm["ic/lat-geod-rad"], fdm["ic/long-gc-rad"] = st["lat"], st["lon"]
-        fdm["ic/h-sl-ft"] = st["h"] / FT
-        for a in "uvw":
-            fdm[f"ic/{a}-fps"] = st[a] / FT
-        for a, prop in (("phi", "ic/phi-rad"), ("theta", "ic/theta-rad"), ("psi", "ic/psi-true-rad")):
-            fdm[prop] = st[a]
-        for a in "pqr":
-            fdm[f"ic/{a}-rad_sec"] = st[a]
+        set_initial_state(fdm, st)
         # failure channels with a declared range: random within it
         for name in model.params:
             var = model.variables[name]
@@ -234,15 +248,7 @@ def jsbsim_at(trim, dt=1.0 / 120.0):
     model = trim.model
     fdm = _fdm(model.vehicle, dt)
     pm = fdm.get_property_manager()
-    st = trim.state
-    fdm["ic/lat-geod-rad"], fdm["ic/long-gc-rad"] = st["lat"], st["lon"]
-    fdm["ic/h-sl-ft"] = st["h"] / FT
-    for a in "uvw":
-        fdm[f"ic/{a}-fps"] = st[a] / FT
-    for a, prop in (("phi", "ic/phi-rad"), ("theta", "ic/theta-rad"), ("psi", "ic/psi-true-rad")):
-        fdm[prop] = st[a]
-    for a in "pqr":
-        fdm[f"ic/{a}-rad_sec"] = st[a]
+    set_initial_state(fdm, trim.state)
     for names, vals in ((model.inputs, trim.u), (model.params, trim.p)):
         for n, val in zip(names, vals):
             node = pm.get_node(n, False)

@@ -28,13 +28,13 @@ from pathlib import Path
 import casadi as ca
 
 from ..root import jsbsim_root
+from ..units import FT
 from . import planet
 from .errors import CompileError
-from .expressions import convert, function_expr, normalize_property, signed_property, table_expr
+from .expressions import KTS_TO_FPS, convert, function_expr, normalize_property, signed_property, table_expr
 from .units import si_scale
 from .xmlsource import parse
 
-FT = 0.3048
 INCH_TO_FT = 1.0 / 12.0
 SLUG_PER_LB = 1.0 / 32.174049   # JSBSim's lbtoslug
 
@@ -100,7 +100,6 @@ class _Dynamic:
     output: ca.SX       # symbol standing for the output
     out_expr: object    # thunk -> g(state)
     deriv: object       # thunk -> d state / dt (native per s)
-    default: float = 0.0
 
 
 def mk_property_name(name):
@@ -477,14 +476,14 @@ class Compiler:
         for o in outs[1:]:
             self.define(o, lambda f=first: self.get(f, node), node)
 
-    def _dynamic(self, node, deriv, out_expr, n_states=1, default=0.0):
+    def _dynamic(self, node, deriv, out_expr, n_states=1):
         """Register a component with `n_states` states; returns state symbols lazily."""
         outs = self._outputs(node)
         first = outs[0]
         states = [ca.SX.sym(first if n_states == 1 else f"{first}#{k}") for k in range(n_states)]
         y = ca.SX.sym(f"{first}#out")
         dyn = _Dynamic(first, node, states[0] if n_states == 1 else ca.vertcat(*states), y,
-                       lambda: out_expr(states), lambda: deriv(states), default)
+                       lambda: out_expr(states), lambda: deriv(states))
         self.dynamics.append(dyn)
         self.define(first, lambda: y, node)
         for o in outs[1:]:
@@ -879,9 +878,9 @@ class Compiler:
             "velocities/v-down-fps": lambda: v_ned[2], "velocities/h-dot-fps": lambda: -v_ned[2],
             "velocities/u-aero-fps": lambda: ua, "velocities/v-aero-fps": lambda: va,
             "velocities/w-aero-fps": lambda: wa, "velocities/vt-fps": lambda: vt,
-            "velocities/vtrue-kts": lambda: vt / 1.68781, "velocities/mach": lambda: vt / a,
+            "velocities/vtrue-kts": lambda: vt / KTS_TO_FPS, "velocities/mach": lambda: vt / a,
             "velocities/ve-fps": lambda: vt * ca.sqrt(rho / rho0),
-            "velocities/ve-kts": lambda: vt * ca.sqrt(rho / rho0) / 1.68781,
+            "velocities/ve-kts": lambda: vt * ca.sqrt(rho / rho0) / KTS_TO_FPS,
             "aero/alpha-rad": lambda: alpha, "aero/beta-rad": lambda: beta,
             "aero/alpha-deg": lambda: alpha * 180.0 / math.pi, "aero/beta-deg": lambda: beta * 180.0 / math.pi,
             "aero/mag-beta-rad": lambda: ca.fabs(beta), "aero/mag-beta-deg": lambda: ca.fabs(beta) * 180.0 / math.pi,

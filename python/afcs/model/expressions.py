@@ -18,6 +18,7 @@ from .errors import CompileError
 # are not exact SI (1 M = 3.2808399 FT, 1 N = 0.22482 LBS): the compiler
 # mirrors them so that it sees the very numbers JSBSim sees.
 _M_FT = 3.2808399
+KTS_TO_FPS = 1.68781  #: JSBSim's knot, ft/s
 _CONVERT = {
     ("M", "FT"): _M_FT, ("CM", "FT"): 0.032808399, ("KM", "FT"): 3280.8399,
     ("FT", "IN"): 12.0, ("M", "IN"): _M_FT * 12.0, ("IN", "FT"): 1.0 / 12.0,
@@ -29,7 +30,7 @@ _CONVERT = {
     ("KG*M2", "SLUG*FT2"): 1.0 / 1.35594, ("SLUG*FT2", "KG*M2"): 1.35594,
     ("DEG", "RAD"): 1.0 / (180.0 / math.pi), ("RAD", "DEG"): 180.0 / math.pi,
     ("N", "LBS"): 0.22482, ("LBS", "N"): 1.0 / 0.22482,
-    ("KTS", "FT/SEC"): 1.68781, ("FT/SEC", "KTS"): 1.0 / 1.68781,
+    ("KTS", "FT/SEC"): KTS_TO_FPS, ("FT/SEC", "KTS"): 1.0 / KTS_TO_FPS,
     ("M/S", "FT/S"): _M_FT, ("M/S", "FT/SEC"): _M_FT,
     ("N*M", "FT*LBS"): 1.0 / 1.35581795, ("FT*LBS", "N*M"): 1.35581795,
     ("N*M", "LBS*FT"): 1.0 / 1.35581795,

@@ -16,6 +16,7 @@ import control
 import numpy as np
 
 from ..errors import ParameterError
+from ..units import FT
 from . import planet
 from .model import load
 from .trim import TrimResult
@@ -82,7 +83,7 @@ def linearize(trim, inputs=None, outputs=None, params=None, states=None):
         jy = ca.Function("lin_cd", [xs, us], [ca.jacobian(y, xs), ca.jacobian(y, us)])
         c, d = (np.array(m, dtype=float) for m in jy(x, u))
     # lat, lon (rad) -> north, east (m) from the trim point
-    r_m, r_n = (float(v) * 0.3048 for v in planet.radii(x[0]))
+    r_m, r_n = (float(v) * FT for v in planet.radii(x[0]))
     h = x[2]
     t = np.ones(len(x))
     t[0], t[1] = r_m + h, (r_n + h) * math.cos(x[0])

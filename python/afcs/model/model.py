@@ -8,6 +8,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import UnknownNameError
+from ..units import FT, LBF, LBF_FT
 from .compiler import RIGID_STATES, RIGID_UNITS, Compiler, Variable
 from .errors import CompileError
 from .units import si_scale
@@ -90,7 +91,7 @@ class Model:
         self._outputs = [d.output for d in c.dynamics]
         self._out_exprs = [c.dyn_out[d.name] for d in c.dynamics]
         xdot = list(c.rigid_dot)
-        for d, s in zip(c.dynamics, range(len(c.dynamics))):
+        for d in c.dynamics:
             der = c.dyn_deriv[d.name]
             for j in range(der.numel()):
                 xdot.append(der[j])
@@ -99,7 +100,6 @@ class Model:
         for j, e in enumerate(xdot[k:]):
             scaled.append(e * self._dyn_scale[j])
         names_out = ["F", "M", "F_aero", "M_aero", "F_ext", "M_ext", "F_prop", "M_prop"]
-        from ..units import LBF, LBF_FT
         fm = [(c.F["aerodynamic"] + c.F["external"] + c.F["propulsion"]) * LBF,
               (c.M["aerodynamic"] + c.M["external"] + c.M["propulsion"]) * LBF_FT,
               c.F["aerodynamic"] * LBF, c.M["aerodynamic"] * LBF_FT,
@@ -243,7 +243,7 @@ def _contact_function(model):
     for loc in c.contacts:
         arm = c.to_body(loc)
         down = ca.mtimes(c.tb2l, arm)[2]
-        hs.append((c.h_sl - c.get("position/terrain-elevation-asl-ft") - down) * 0.3048)
+        hs.append((c.h_sl - c.get("position/terrain-elevation-asl-ft") - down) * FT)
     e = model._si_expr(ca.vertcat(*hs))
     return ca.Function("contacts", [model._x, model._p], [e])
 

@@ -21,9 +21,11 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..sim.vehicles import get_vehicle
+from ..units import FT
 from . import planet
 from .compiler import RIGID_STATES
 from .errors import TrimError
+from .expressions import KTS_TO_FPS
 from .model import Model, load
 
 #: Largest residual of a trim (SI: m/s^2, rad/s^2, rad/s, m/s, units/s).
@@ -275,9 +277,7 @@ class _Problem:
             z.append(g)
         if self.turn_unknown:
             z.append(9.80665 * math.tan(c.bank) / c.airspeed)
-        z = np.array(z)
-        # system states start at their equilibrium with the guessed inputs
-        return z
+        return np.array(z)
 
     def within(self, z, tol=1e-9):
         if np.any(z < self.lbz - tol) or np.any(z > self.ubz + tol):
@@ -365,7 +365,7 @@ def _lift_hint(prob, z):
         cls.append(float(lift(xa, u, prob.p)))
     k = int(np.argmax(cls))
     weight = float(m.output_function(["inertia/weight-lbs"])(x, u, prob.p))
-    qs = float(m.output_function(["qbar"])(x, u, prob.p)) * c.metrics["wingarea"] * 0.3048**2
+    qs = float(m.output_function(["qbar"])(x, u, prob.p)) * c.metrics["wingarea"] * FT**2
     cl_req = weight * math.cos(prob.cond.gamma) / qs
     if cl_req > cls[k]:
         return (f"Required lift coefficient {cl_req:.2f} is above the maximum {cls[k]:.2f} "
@@ -440,14 +440,14 @@ def true_airspeed(altitude, kcas=None, mach=None):
     >>> round(true_airspeed(0.0, kcas=100.0), 3)
     51.444
     """
-    t, p, rho, a = (float(v) for v in _atm(altitude / 0.3048))
+    t, p, rho, a = (float(v) for v in _atm(altitude / FT))
     if mach is not None:
-        return mach * a * 0.3048
+        return mach * a * FT
     t0, p0, rho0, a0 = planet.sea_level()
-    vc = kcas * 1.68781
+    vc = kcas * KTS_TO_FPS
     qc = p0 * ((1.0 + 0.2 * (vc / a0) ** 2) ** 3.5 - 1.0)
     m = math.sqrt(5.0 * ((qc / p + 1.0) ** (2.0 / 7.0) - 1.0))
-    return m * a * 0.3048
+    return m * a * FT
 
 
 def _atm(h_ft):
