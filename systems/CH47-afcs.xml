@@ -13,20 +13,29 @@
       CPT = k_d stick + k_h rate-limited(stick): the direct and the rate-limited
       high-gain paths; lag 0.1 s (the chapter's time constant); washouts 2 s.
     DASH: a position actuator, 5 s for its full travel (its authority is 50 %
-      of the longitudinal range, +-6.5 cm), commanded by pitch-attitude hold
-      (6) and, above 40 kt, airspeed hold (7), against the references taken
-      when the AFCS engages; it moves at 20 % of its rate while it is
-      more than 1 cm from its demand (the transition mode) and holds still
-      in the DCPT mode (the stick faster than about 25 cm/s, or the pitch
-      attitude beyond 20 deg).
+      of the longitudinal range, +-6.5 cm). Its normal position is a schedule
+      with airspeed that gives the stick a positive gradient (section 2): our
+      bare airframe needs the stick forward with speed up to 40 kt and then
+      back again (the LCT schedule starts there); above 40 kt the DASH takes
+      the difference between the trimmed total and a stick that keeps moving
+      forward at 0.05 cm/kt (the 20-40 kt gradient, rounded), so the stick
+      reads airspeed. The table is our trims at 300 m, 40-150 kt
+      (tests/vehicles/test_ch47.py re-trims and checks the gradient). On it the
+      DASH adds pitch-attitude hold (6) and, above 40 kt, airspeed hold (7),
+      against the references taken when the pilot hands the pitch axis over
+      (fcs/ch47/afcs/hold-engage). It moves at 20 % of its rate while it is
+      more than 1 cm from its demand (the transition mode: engaged in flight,
+      it is out of step with the stick) and holds still in the DCPT mode (the
+      stick faster than about 25 cm/s, or the pitch attitude beyond 20 deg).
     Computers: fcs/ch47/afcs-computers = 2 (full gain and authority: each
       computer half), 1 (3/4 gain, half authority), 0 (off: the links rigid).
     Gains (ours, with the reason): k_q 8 cm per rad/s, about half the PID
       pilot's pitch damping, within the 10 % SCAS authority; k_ff 2; CPT
       augmentation k_d 0.2, k_h 0.4, rate limit 20 cm/s; airspeed hold 0.5 cm
       of DASH per m/s, attitude hold 10 cm per rad.
-  Engage: fcs/ch47/afcs-engage (0 off, 1 on); the references are held
-  while it is off.
+  Engage: fcs/ch47/afcs-engage (0 off, 1 on: SCAS and the DASH schedule);
+  fcs/ch47/afcs/hold-engage (0/1) adds the attitude and airspeed holds, whose
+  references are held while it is off.
 -->
 <system name="CH47-afcs" role="flight-control">
   <property value="0" min="0" max="1">fcs/ch47/afcs-engage</property>
@@ -40,6 +49,7 @@
   <property value="2.6">fcs/ch47/afcs/dash-full-rate-cm_sec</property>
   <property value="0.5">fcs/ch47/afcs/k-dash-speed</property>
   <property value="10">fcs/ch47/afcs/k-dash-theta</property>
+  <property value="0" min="0" max="1">fcs/ch47/afcs/hold-engage</property>
   <property value="0">fcs/ch47/afcs/speed-ref-fps</property>
   <property value="0">fcs/ch47/afcs/theta-ref-rad</property>
 
@@ -117,10 +127,29 @@
   </channel>
 
   <channel name="DASH">
+    <fcs_function name="fcs/ch47/afcs/dash-schedule-cm">
+      <description>normal position for a positive stick gradient (header); true airspeed in ft/s</description>
+      <function> <product> <property>fcs/ch47/afcs-engage</property>
+        <table> <independentVar>velocities/vt-fps</independentVar>
+          <tableData>
+             67.51  0.00
+             84.39  0.60
+            101.27  1.31
+            118.15  2.03
+            135.02  2.74
+            151.90  3.42
+            168.78  4.10
+            185.66  4.76
+            202.54  5.41
+            219.42  6.06
+            236.29  6.71
+            253.17  7.36
+          </tableData> </table> </product> </function>
+    </fcs_function>
     <fcs_function name="fcs/ch47/afcs/dash-hold-cm">
       <description>(6)-(7): pitch-attitude hold, and above 40 kt (67.5 ft/s) airspeed hold on top of it</description>
       <function>
-        <product> <property>fcs/ch47/afcs/gain</property>
+        <product> <property>fcs/ch47/afcs/gain</property> <property>fcs/ch47/afcs/hold-engage</property>
           <sum>
             <product> <property>fcs/ch47/afcs/k-dash-theta</property>
               <difference> <property>fcs/ch47/afcs/theta-ref-rad</property> <property>attitude/theta-rad</property> </difference> </product>
@@ -136,7 +165,7 @@
       <function>
         <max> <product> <value>-1</value> <property>fcs/ch47/afcs/dash-authority-cm</property> <property>fcs/ch47/afcs/authority</property> </product>
           <min> <product> <property>fcs/ch47/afcs/dash-authority-cm</property> <property>fcs/ch47/afcs/authority</property> </product>
-            <property>fcs/ch47/afcs/dash-hold-cm</property> </min> </max>
+            <sum> <property>fcs/ch47/afcs/dash-schedule-cm</property> <property>fcs/ch47/afcs/dash-hold-cm</property> </sum> </min> </max>
       </function>
     </fcs_function>
     <fcs_function name="fcs/ch47/afcs/dash-rate-cm_sec">

@@ -39,12 +39,46 @@ def test_ads33_levels():
     assert ads33_level(25.0, 0.1) == 4
 
 
-def test_the_afcs_damps_the_pitch_rate_the_pid_pilot_lets_through(book_case):
+@pytest.fixture(scope="module")
+def afcs():
+    return get_scenario("ch47-cable-failure").run(control="afcs")
+
+
+def test_the_afcs_damps_the_pitch_rate_the_pid_pilot_lets_through(book_case, afcs):
     """Book: 8.6 deg/s with the PID pilot, 7.6 deg/s with the longitudinal AFCS (1 s reaction)."""
-    afcs = get_scenario("ch47-cable-failure").run(control="afcs")
     assert afcs.metrics["peak_pitch_rate_deg_s"] < book_case.metrics["peak_pitch_rate_deg_s"]
     assert afcs.metrics["peak_pitch_rate_deg_s"] == pytest.approx(7.6, rel=0.15)
     assert afcs.metrics["recovered"] == 1.0
+
+
+def test_the_dash_settles_on_its_schedule_while_the_pilot_flies(afcs):
+    """Switched on at the trim, the DASH goes to its airspeed schedule and the pilot backs the stick off.
+
+    The book: about 6.3 cm, settled in about 25 s (Fig. 9); ours, on our schedule, is
+    smaller and quicker at 50 kt (docs/vehicles/CH47.md says why).
+    """
+    m, df = afcs.metrics, afcs.timeseries
+    assert 0.0 < m["dash_settling_s"] < 25.0
+    at = df[df["t"] <= 25.0]
+    # the schedule at the flown airspeed (0.60 cm at 50 kt, 1.31 at 60 kt)
+    v_kt = at["heli_vt"].iloc[-1] / (1852.0 / 3600.0)
+    assert m["dash_settled_cm"] == pytest.approx(0.60 + (v_kt - 50.0) * 0.071, abs=0.05)
+    # total longitudinal input unchanged: what the DASH adds the stick gives back
+    total = at["longitudinal"] + at["afcs.dash"] + at["afcs.ilca"]
+    assert abs(total.iloc[-1] - total.iloc[0]) < 0.1 * abs(at["afcs.dash"].iloc[-1])
+    assert at["longitudinal"].iloc[-1] == pytest.approx(at["longitudinal"].iloc[0] - at["afcs.dash"].iloc[-1],
+                                                        abs=1e-3)
+
+
+def test_far_from_its_schedule_the_dash_moves_at_the_transition_rate():
+    """At 120 kt it starts 5 cm out of step: 20 % of its 2.6 cm/s until within 1 cm (section 2)."""
+    r = get_scenario("ch47-cable-failure").run(control="afcs", speed_kt=120.0)
+    df = r.timeseries
+    early = df[(df["t"] > 0.5) & (df["t"] < 5.0)]
+    rate = early["afcs.dash"].diff() / early["t"].diff()
+    assert rate.max() == pytest.approx(0.2 * 0.026, rel=0.05)
+    assert r.metrics["dash_settled_cm"] > 4.0
+    assert r.metrics["dash_settling_s"] > (r.metrics["dash_settled_cm"] - 1.0) / 0.52
 
 
 def test_unknown_control_is_refused():
@@ -69,12 +103,14 @@ def test_afcs_holds_a_trimmed_flight_with_the_stick_fixed():
     pilot = PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
                       "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
                       "theta": r.state["theta"], "speed": 50 * kt, "heading": r.state["psi"], "height": r.state["h"]})
-    pilot.hand_over_longitudinal(5.0)
     sim.add_law(pilot)
-    sim.add_event(Event(5.0, {"fcs/ch47/afcs/speed-ref-fps": r.value("vt") / 0.3048,
-                              "fcs/ch47/afcs/theta-ref-rad": r.state["theta"], "fcs/ch47/afcs-engage": 1.0}))
-    df = sim.run(40.0, record_hz=10.0).timeseries
-    late = df[df["t"] > 5.0]
+    # switched on at the start (the DASH settles with the pilot flying), handed over at 25 s
+    sim.add_event(Event(0.0, {"fcs/ch47/afcs-engage": 1.0}))
+    pilot.hand_over_longitudinal(25.0)
+    sim.add_event(Event(25.0, {"fcs/ch47/afcs/speed-ref-fps": r.value("vt") / 0.3048,
+                               "fcs/ch47/afcs/theta-ref-rad": r.state["theta"], "fcs/ch47/afcs/hold-engage": 1.0}))
+    df = sim.run(60.0, record_hz=10.0).timeseries
+    late = df[df["t"] > 25.0]
     assert (late["theta"] - r.state["theta"]).abs().max() < math.radians(0.5)
     assert (late["u"] - late["u"].iloc[0]).abs().max() < 0.3
     assert late["afcs.dash"].abs().max() < 0.065         # within its authority

@@ -100,3 +100,24 @@ def test_collective_climbs_and_pedal_yaws(model, hover):
     k = model.inputs.index("fcs/ch47/lateral-cm")
     u4 = u.copy(); u4[k] += 0.01
     assert np.array(model.f(x, u4, p)).ravel()[9] > base[9] + 1e-3       # p-dot: stick right, roll right
+
+
+def test_dash_schedule_gives_the_stick_a_positive_gradient(model):
+    """Bare, the trimmed stick comes back aft above 40 kt; with the DASH on its schedule it keeps going forward."""
+    kt = 1852.0 / 3600.0
+    speeds = [0.0, 20.0, 40.0, 60.0, 80.0, 100.0, 120.0]
+
+    def stick(engaged):
+        out = []
+        for v in speeds:
+            c = dict(hover=True) if v == 0 else dict(airspeed=v * kt)
+            r = trim(model, Condition(altitude=300.0, params={"fcs/ch47/afcs-engage": engaged}, **c))
+            out.append(r.inputs["fcs/ch47/longitudinal-cm"])
+        return np.array(out)
+
+    bare, dash = stick(0.0), stick(1.0)
+    assert np.all(np.diff(dash) < 0)                   # forward (negative) with speed throughout
+    assert bare[-1] - bare[2] > 0.01                   # bare: 1.4 cm back aft from 40 to 120 kt
+    np.testing.assert_allclose(dash[:3], bare[:3], atol=1e-6)   # no DASH up to 40 kt
+    # above 40 kt the stick follows 0.05 cm/kt
+    np.testing.assert_allclose(np.diff(dash[2:]) / 20.0, -0.0005, rtol=0.1)

@@ -199,9 +199,11 @@ class _Problem:
         # parameters (a stuck actuator) are held, not solved for
         nr = len(RIGID_STATES)
         rng = np.random.default_rng(0)
-        samples = [np.array(model.f(rng.normal(size=len(model.states)) * 0.1,
-                                    rng.normal(size=len(model.inputs)) * 0.1, self.p)).reshape(-1)
-                   for _ in range(3)]
+        # at several scales: a mode switch (a rate limit set to zero by a
+        # large deviation) must not make a moving state look held
+        samples = [np.array(model.f(rng.normal(size=len(model.states)) * scale,
+                                    rng.normal(size=len(model.inputs)) * scale, self.p)).reshape(-1)
+                   for scale in (1e-3, 1e-3, 0.1, 0.1, 0.1)]
         moving = [k for k in range(nr, len(model.states)) if any(s[k] != 0.0 for s in samples)]
         held = {k for k in range(nr, len(model.states))} - set(moving)
         # lags and actuators are placed at their equilibrium, not solved for

@@ -1,4 +1,4 @@
-"""CH-47 cable-failure figures in the style of book ch. 6, Figs 10-11."""
+"""CH-47 cable-failure figures in the style of book ch. 6, Figs 9-11."""
 
 from __future__ import annotations
 
@@ -38,6 +38,15 @@ def failure_plot(result):
         ("tension [kN]", tcols),
     ], f"{result.scenario}: {result.parameters['speed_kt']:g} kt, {result.parameters['load_kg']:g} kg, "
        f"{result.parameters['suspension']}-point, {result.parameters['reaction_s']:g} s reaction")
+
+
+def afcs_plot(result):
+    """The pitch AFCS's actuators and the stick from switch-on (Fig. 9 style)."""
+    return _stack(result, [
+        ("DASH [cm]", [("afcs.dash", "DASH", 100.0)]),
+        ("ILCA [cm]", [("afcs.ilca", "pitch ILCA (SCAS)", 100.0)]),
+        ("stick [cm]", [("longitudinal", "longitudinal stick", 100.0)]),
+    ], f"{result.scenario}: longitudinal AFCS, {result.parameters['speed_kt']:g} kt")
 
 
 def load_plot(result):

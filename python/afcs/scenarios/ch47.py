@@ -1,9 +1,11 @@
 """The CH-47 front-cable failure of book ch. 6, section 4.
 
 Trim with the container hanging, fly 25 s under the PID pilot (with
-``control=afcs`` the longitudinal AFCS takes the pitch axis at 25 s, the
-other axes staying with the pilot), lose the front hook at 26 s, keep the controls fixed for the reaction time, recover,
-and stop 5 s after the failure. Verdicts: ADS-33E-PRF section 3.1.14.4
+``control=afcs`` the longitudinal AFCS is switched on at the start, so its
+DASH runs out of step with the stick through its transition mode while the
+pilot flies, and takes the pitch axis at 25 s, the other axes staying with
+the pilot), lose the front hook at 26 s, keep the controls fixed for the
+reaction time, recover, and stop 5 s after the failure. Verdicts: ADS-33E-PRF section 3.1.14.4
 (Table 1 of the chapter) on the transients of the first 3 s, and the slings'
 strength.
 """
@@ -33,6 +35,9 @@ ADS33_WINDOW = 3.0
 ACCEL_AVERAGE_S = 0.5
 #: End-of-life sling strength: 4.2 times the design load (section 4).
 EOL_TENSION = 4.2 * DESIGN_LOAD
+
+#: Band for the DASH's settling time: a share of its move, and at least this much, m (ours).
+DASH_BAND = (0.05, 2e-4)
 
 FAIL_TIME = 26.0
 AFCS_ON = 25.0
@@ -66,7 +71,8 @@ class CableFailureScenario(Scenario):
         Parameter("suspension", 2, "2: front and rear V pairs; 3: with the redundant HUSLE", "", 2, 3),
         Parameter("rigging", "level", "level or nose-down"),
         Parameter("reaction_s", 1.0, "pilot reaction time after the failure (stick fixed)", "s", 0.0, 5.0),
-        Parameter("control", "pid", "pid, or afcs: the longitudinal AFCS on from 25 s, the other axes PID"),
+        Parameter("control", "pid", "pid, or afcs: the longitudinal AFCS on from the start, "
+                  "flying the pitch axis from 25 s, the other axes PID"),
         Parameter("altitude_m", 300.0, "height of the trim", "m", 50.0, 3000.0),
     )
 
@@ -98,19 +104,25 @@ class CableFailureScenario(Scenario):
             p.release("hook1")
             pilot.hold_fixed(FAIL_TIME, FAIL_TIME + params["reaction_s"])
 
-        def engage(p):
-            # the AFCS takes the pitch axis: references from the state now, the stick held
+        def switch_on(p):
+            p.heli.fdm["fcs/ch47/afcs-engage"] = 1.0
+
+        def hand_over(p):
+            # the AFCS takes the pitch axis: hold references from the state now, the stick held
             f = p.heli.fdm
             f["fcs/ch47/afcs/speed-ref-fps"] = f["velocities/vt-fps"]
             f["fcs/ch47/afcs/theta-ref-rad"] = f["attitude/theta-rad"]
-            f["fcs/ch47/afcs-engage"] = 1.0
+            f["fcs/ch47/afcs/hold-engage"] = 1.0
             pilot.hand_over_longitudinal(AFCS_ON)
 
         events = [(FAIL_TIME, failure)]
         if params["control"] == "afcs":
-            events.insert(0, (AFCS_ON, engage))
-        res = pair.run(FAIL_TIME + AFTER, record_hz=50.0, events=events)
+            events[:0] = [(0.0, switch_on), (AFCS_ON, hand_over)]
+        res = pair.run(FAIL_TIME + AFTER, record_hz=50.0, events=events,
+                       signals=("longitudinal", "afcs.ilca", "afcs.dash"))
         metrics = self.assess(res.timeseries, slings, res.broken)
+        if params["control"] == "afcs":
+            metrics.update(dash_settling(res.timeseries))
         metrics["collective_trim_cm"] = u["fcs/ch47/collective-cm"] * 100.0
         criteria = [
             Criterion("ADS-33 Level 3 or better", "ads33_level", "<=", 3,
@@ -159,9 +171,42 @@ class CableFailureScenario(Scenario):
         }
 
     def figures(self, result):
-        from ..plots.helicopter import failure_plot, load_plot
+        from ..plots.helicopter import afcs_plot, failure_plot, load_plot
 
-        return {"helicopter": failure_plot(result), "load": load_plot(result)}
+        figs = {"helicopter": failure_plot(result), "load": load_plot(result)}
+        if result.parameters["control"] == "afcs":
+            figs["afcs"] = afcs_plot(result)
+        return figs
+
+
+def dash_settling(df, start=0.0, until=AFCS_ON, band=DASH_BAND):
+    """Where the DASH settles after the AFCS is switched on, and how long it takes.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        Time history with ``t`` (s) and ``afcs.dash`` (m).
+    start, until : float
+        Switch-on time and the end of the settling window, s.
+    band : tuple of float
+        Half-width of the band around the final position: the share of the
+        move from the start, and its floor in m.
+
+    Returns
+    -------
+    dict
+        ``dash_settled_cm`` (the position at `until`) and ``dash_settling_s``
+        (from `start` to the last exit from the band; NaN if it never entered).
+    """
+    w = df[(df["t"] >= start) & (df["t"] <= until)]
+    final = float(w["afcs.dash"].iloc[-1])
+    width = max(band[0] * abs(final - float(w["afcs.dash"].iloc[0])), band[1])
+    out = (w["afcs.dash"] - final).abs() > width
+    if out.all():
+        settle = math.nan
+    else:
+        settle = float(w["t"][out].iloc[-1] - start) if out.any() else 0.0
+    return {"dash_settled_cm": final * 100.0, "dash_settling_s": settle}
 
 
 def _as_sim(res, vehicle, dt):
@@ -170,4 +215,4 @@ def _as_sim(res, vehicle, dt):
     return SimResult(res.timeseries, res.reason, float(res.timeseries["t"].iloc[-1]), [], vehicle, dt)
 
 
-__all__ = ["ADS33_LIMITS", "CableFailureScenario", "ads33_level"]
+__all__ = ["ADS33_LIMITS", "CableFailureScenario", "ads33_level", "dash_settling"]

@@ -247,8 +247,11 @@ class CoupledSimulation:
         if not found:
             raise AfcsError(f"no sling hangs on {hook!r}")
 
-    def run(self, duration, record_hz=50.0, events=()):
+    def run(self, duration, record_hz=50.0, events=(), signals=()):
         """Step both bodies for `duration` s; `events` are ``(t, callable(pair))``.
+
+        `signals` names helicopter signals (its vehicle's, in SI) recorded as
+        further columns, e.g. ``("longitudinal", "afcs.dash")``.
 
         Returns
         -------
@@ -260,6 +263,7 @@ class CoupledSimulation:
         every = max(1, int(round(1.0 / (record_hz * self.dt))))
         n = int(round(duration / self.dt))
         pending = sorted(events, key=lambda e: e[0])
+        bound = [self.heli._bind(name) for name in signals]
         rows, reason = [], "completed"
         t0 = self.t
         if not self._started:
@@ -283,7 +287,8 @@ class CoupledSimulation:
                 extra = [f[f"velocities/{a}-rad_sec"] for a in "pqr"] + \
                     [f["accelerations/Nx"], f["accelerations/Ny"], f["accelerations/Nz"],
                      f["velocities/vt-fps"] * FT]
-                rows.append([t, *hp, *he, *lp, *le, *self.last_force, *extra, *tension, *self.active])
+                rows.append([t, *hp, *he, *lp, *le, *self.last_force, *extra, *tension, *self.active,
+                             *(b.read() for b in bound)])
                 if not all(math.isfinite(x) for x in hp + lp):
                     reason = f"nan at t = {t:.3f} s"
                     break
@@ -296,6 +301,7 @@ class CoupledSimulation:
                 "sling_fn", "sling_fe", "sling_fd", "heli_p", "heli_q", "heli_r", "heli_nx", "heli_ny",
                 "heli_nz", "heli_vt"]
         cols += [f"tension.{s.name}" for s in self.slings] + [f"active.{s.name}" for s in self.slings]
+        cols += list(signals)
         return CoupledResult(pd.DataFrame(rows, columns=cols), reason, dict(self.broken))
 
 
