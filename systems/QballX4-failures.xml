@@ -13,10 +13,13 @@
         effectiveness of rotor i: its thrust is scaled by this factor (book
         sections 3.6.4 and 4.5: delta_i = 1 - effectiveness).
     failures/rotor[i]/prop-damage    0 intact .. 1 destroyed. A damaged
-        propeller: rotor i follows its command as before until it reaches
-        (1 - prop-damage) of the healthy maximum thrust, where it saturates
-        (book section 4.2: the controller can speed the rotor up until the
-        motor's top speed limits it).
+        propeller: at any speed rotor i gives (1 - prop-damage) of its healthy
+        thrust, so a law must spin it faster to hold the lift, up to the motor's
+        top speed, where it gives (1 - prop-damage) T_max (book section 4.2:
+        "the controller tries to speed up the 4th rotor ... the maximal speed
+        that a rotor can reach is a critical factor"). In this first-order motor
+        model its effect equals a loss of effectiveness; the two channels stand
+        for the real damage and the fault simulated in software.
     failures/rotors/effectiveness    1 healthy .. 0. A loss of total thrust:
         all four rotors are scaled (book sections 4.1 and 4.2: 18 %, 30 %, 40 %).
 -->

@@ -58,23 +58,20 @@
       <output>propulsion/rotor[1]/pwm-lagged</output>
     </actuator>
     <fcs_function name="rotor1-thrust">
+      <!-- A damaged propeller gives (1 - damage) of the thrust at any speed, so
+           the law must spin it faster, up to the motor's top speed (pwm-max),
+           where it gives (1 - damage) T_max (section 4.2). -->
       <function>
-        <min>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/rotor[1]/pwm-lagged</property>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[1]/effectiveness</property> </min> </max>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
-          </product>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/qballx4/pwm-max</property>
-            <difference>
-              <value>1</value>
-              <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[1]/prop-damage</property> </min> </max>
-            </difference>
-          </product>
-        </min>
+        <product>
+          <property>propulsion/qballx4/motor-gain-N</property>
+          <property>propulsion/rotor[1]/pwm-lagged</property>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[1]/effectiveness</property> </min> </max>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
+          <difference>
+            <value>1</value>
+            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[1]/prop-damage</property> </min> </max>
+          </difference>
+        </product>
       </function>
       <output>propulsion/rotor[1]/thrust-N</output>
     </fcs_function>
@@ -113,23 +110,20 @@
       <output>propulsion/rotor[2]/pwm-lagged</output>
     </actuator>
     <fcs_function name="rotor2-thrust">
+      <!-- A damaged propeller gives (1 - damage) of the thrust at any speed, so
+           the law must spin it faster, up to the motor's top speed (pwm-max),
+           where it gives (1 - damage) T_max (section 4.2). -->
       <function>
-        <min>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/rotor[2]/pwm-lagged</property>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[2]/effectiveness</property> </min> </max>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
-          </product>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/qballx4/pwm-max</property>
-            <difference>
-              <value>1</value>
-              <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[2]/prop-damage</property> </min> </max>
-            </difference>
-          </product>
-        </min>
+        <product>
+          <property>propulsion/qballx4/motor-gain-N</property>
+          <property>propulsion/rotor[2]/pwm-lagged</property>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[2]/effectiveness</property> </min> </max>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
+          <difference>
+            <value>1</value>
+            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[2]/prop-damage</property> </min> </max>
+          </difference>
+        </product>
       </function>
       <output>propulsion/rotor[2]/thrust-N</output>
     </fcs_function>
@@ -168,23 +162,20 @@
       <output>propulsion/rotor[3]/pwm-lagged</output>
     </actuator>
     <fcs_function name="rotor3-thrust">
+      <!-- A damaged propeller gives (1 - damage) of the thrust at any speed, so
+           the law must spin it faster, up to the motor's top speed (pwm-max),
+           where it gives (1 - damage) T_max (section 4.2). -->
       <function>
-        <min>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/rotor[3]/pwm-lagged</property>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[3]/effectiveness</property> </min> </max>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
-          </product>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/qballx4/pwm-max</property>
-            <difference>
-              <value>1</value>
-              <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[3]/prop-damage</property> </min> </max>
-            </difference>
-          </product>
-        </min>
+        <product>
+          <property>propulsion/qballx4/motor-gain-N</property>
+          <property>propulsion/rotor[3]/pwm-lagged</property>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[3]/effectiveness</property> </min> </max>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
+          <difference>
+            <value>1</value>
+            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[3]/prop-damage</property> </min> </max>
+          </difference>
+        </product>
       </function>
       <output>propulsion/rotor[3]/thrust-N</output>
     </fcs_function>
@@ -223,23 +214,20 @@
       <output>propulsion/rotor[4]/pwm-lagged</output>
     </actuator>
     <fcs_function name="rotor4-thrust">
+      <!-- A damaged propeller gives (1 - damage) of the thrust at any speed, so
+           the law must spin it faster, up to the motor's top speed (pwm-max),
+           where it gives (1 - damage) T_max (section 4.2). -->
       <function>
-        <min>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/rotor[4]/pwm-lagged</property>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[4]/effectiveness</property> </min> </max>
-            <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
-          </product>
-          <product>
-            <property>propulsion/qballx4/motor-gain-N</property>
-            <property>propulsion/qballx4/pwm-max</property>
-            <difference>
-              <value>1</value>
-              <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[4]/prop-damage</property> </min> </max>
-            </difference>
-          </product>
-        </min>
+        <product>
+          <property>propulsion/qballx4/motor-gain-N</property>
+          <property>propulsion/rotor[4]/pwm-lagged</property>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[4]/effectiveness</property> </min> </max>
+          <max> <value>0</value> <min> <value>1</value> <property>failures/rotors/effectiveness</property> </min> </max>
+          <difference>
+            <value>1</value>
+            <max> <value>0</value> <min> <value>1</value> <property>failures/rotor[4]/prop-damage</property> </min> </max>
+          </difference>
+        </product>
       </function>
       <output>propulsion/rotor[4]/thrust-N</output>
     </fcs_function>

@@ -35,7 +35,7 @@
 
   Failure channels (systems/QballX4-failures.xml)
     failures/rotor[i]/effectiveness  0..1  fraction of thrust rotor i still gives
-    failures/rotor[i]/prop-damage    0..1  fraction of rotor i's maximum thrust lost
+    failures/rotor[i]/prop-damage    0..1  fraction of rotor i's thrust lost at any speed
     failures/rotors/effectiveness    0..1  fraction of thrust all rotors still give
 -->
 <fdm_config name="QballX4" version="2.0" release="BETA"

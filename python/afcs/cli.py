@@ -116,6 +116,8 @@ def cmd_run(args):
 def _write_result(scenario, result, out):
     out.mkdir(parents=True, exist_ok=True)
     result.timeseries.to_csv(out / "timeseries.csv", index=False)
+    for name, sim in result.cases.items():
+        sim.timeseries.to_csv(out / f"timeseries-{name}.csv", index=False)
     (out / "metrics.json").write_text(json.dumps(_jsonable(result.to_dict()), indent=2) + "\n")
     import matplotlib.pyplot as plt
 

@@ -48,7 +48,7 @@ def test_qballx4_rotor_loss_redistributes_thrust():
 
 
 def test_qballx4_prop_damage_beyond_authority_raises():
-    # every rotor capped at 10 % of its 8 N maximum: 3.2 N cannot lift 13.7 N
+    # every rotor at 10 % of its thrust, 0.8 N at most: 3.2 N cannot lift 13.7 N
     params = {f"failures/rotor[{i}]/prop-damage": 0.9 for i in range(1, 5)}
     with pytest.raises(TrimError) as err:
         trim("QballX4", hover=True, altitude=1.0, params=params)

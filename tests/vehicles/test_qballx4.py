@@ -82,18 +82,20 @@ def test_layout_and_spin_directions(hover):
     assert sim.get("phi") > 0 and sim.get("r") > 0
 
 
-def test_prop_damage_caps_thrust(hover):
+def test_prop_damage_costs_thrust_and_caps_it(hover):
     sim, geo = hover()
     sim.initialize()
     t_max = geo.motor_gain * geo.pwm_max
     assert t_max == pytest.approx(8.0)  # book section 4.6
-    sim.set_failure("failures/rotor[2]/prop-damage", 0.5)
+    sim.set_failure("failures/rotor[2]/prop-damage", 0.25)
     sim.fdm.run()
-    assert sim.get("rotor2.thrust") == pytest.approx(geo.motor_gain * geo.hover_pwm)  # below the cap
-    sim.set("pwm2", geo.pwm_max)
+    # less thrust at the same command ...
+    assert sim.get("rotor2.thrust") == pytest.approx(0.75 * geo.motor_gain * geo.hover_pwm)
+    # ... and at full command the top speed caps it
+    sim.set("pwm2", 2 * geo.pwm_max)
     for _ in range(800):
         sim.fdm.run()
-    assert sim.get("rotor2.thrust") == pytest.approx(0.5 * t_max, rel=1e-9)
+    assert sim.get("rotor2.thrust") == pytest.approx(0.75 * t_max, rel=1e-9)
     assert sim.get("rotor1.thrust") == pytest.approx(geo.motor_gain * geo.hover_pwm)
 
 

@@ -58,6 +58,13 @@ class PID:
         self.i_max = gains.i_limit / gains.ki if gains.ki else 0.0
         self.integral = 0.0
 
+    def set_gains(self, gains):
+        """Take new gains, keeping the integral state (its output share rescales with ki)."""
+        self.kp, self.ki, self.kd = gains.kp, gains.ki, gains.kd
+        self.i_max = gains.i_limit / gains.ki if gains.ki else 0.0
+        m = self.i_max
+        self.integral = m if self.integral > m else (-m if self.integral < -m else self.integral)
+
     def reset(self, integral=0.0):
         """Set the integral state (error x s)."""
         self.integral = integral

@@ -119,6 +119,18 @@ class CascadedPID(Law):
         self._psi_ref = heading
         self.reset(0.0, None)
 
+    #: Thrust effectiveness the mixing assumes (1 healthy): PWMs are the
+    #: healthy ones divided by it. A gain-scheduled law changes it.
+    effectiveness = 1.0
+
+    def use_gains(self, settings):
+        """Switch to the gains of `settings` (CascadedPIDSettings), keeping the integrators."""
+        for pid, gains in ((self._pn, settings.horizontal), (self._pe, settings.horizontal),
+                           (self._pd, settings.vertical), (self._roll, settings.attitude),
+                           (self._pitch, settings.attitude), (self._yaw, settings.yaw)):
+            pid.set_gains(gains)
+        self._tilt = settings.max_tilt
+
     def reset(self, t0, measurements):
         s, dt = self.settings, 1.0 / self.settings.rate_hz
         self._pn, self._pe = PID(s.horizontal, dt), PID(s.horizontal, dt)
@@ -154,7 +166,7 @@ class CascadedPID(Law):
         e_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
         u = g.mix(thrust, g.ixx * self._roll(phi_c - phi, -m["p"]),
                   g.iyy * self._pitch(theta_c - theta, -m["q"]), g.izz * self._yaw(e_psi, -m["r"]))
-        top = g.pwm_max
-        u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in u]
+        top, eff = g.pwm_max, self.effectiveness
+        u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in (x / eff for x in u)]
         return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": xr, "y_ref": yr,
                 "z_ref": zr, "phi_cmd": phi_c, "theta_cmd": theta_c}

@@ -86,3 +86,54 @@ def motor_plot(result):
         _mark_events(ax, result)
     fig.tight_layout()
     return fig
+
+
+def cases_track_plot(result, cases=None):
+    """One horizontal-plane panel per case of a comparison (book Fig. 6 style)."""
+    names = list(cases or result.cases)
+    fig, axs = plt.subplots(1, len(names), figsize=(3.4 * len(names), 3.6), squeeze=False)
+    for ax, name in zip(axs[0], names):
+        df = result.cases[name].timeseries
+        ax.plot(df["y_ref"], df["x_ref"], "k--", lw=1, label="reference")
+        ax.plot(df["y"], df["x"], "tab:blue", lw=1.2, label="Qball-X4")
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel("east y [m]")
+        ax.set_aspect("equal", adjustable="datalim")
+        ax.grid(True, alpha=0.3)
+    axs[0][0].set_ylabel("north x [m]")
+    axs[0][0].legend(loc="best", fontsize=7)
+    fig.suptitle(result.scenario, fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def cases_time_plot(result, columns, cases=None, reference=None, scale=1.0, ylabels=None):
+    """Time histories of `columns` for every case, one row per column.
+
+    Parameters
+    ----------
+    columns : sequence of str
+        Timeseries columns (SI).
+    reference : sequence of str, optional
+        Reference column drawn dashed for each row (from the first case).
+    scale : float
+        Multiplier for display (e.g. 100 for cm).
+    ylabels : sequence of str, optional
+    """
+    names = list(cases or result.cases)
+    fig, axs = plt.subplots(len(columns), 1, sharex=True, figsize=(7, 2.0 * len(columns) + 0.4), squeeze=False)
+    for k, (ax, col) in enumerate(zip(axs[:, 0], columns)):
+        if reference is not None and reference[k] is not None:
+            df0 = result.cases[names[0]].timeseries
+            ax.plot(df0["t"], df0[reference[k]] * scale, "k--", lw=1, label="reference")
+        for name in names:
+            df = result.cases[name].timeseries
+            ax.plot(df["t"], df[col] * scale, lw=1.1, label=name)
+        ax.set_ylabel(ylabels[k] if ylabels else col)
+        ax.grid(True, alpha=0.3)
+        _mark_events(ax, result)
+    axs[0, 0].legend(loc="best", fontsize=7)
+    axs[-1, 0].set_xlabel("time [s]")
+    fig.suptitle(result.scenario, fontsize=10)
+    fig.tight_layout()
+    return fig

@@ -4,9 +4,11 @@ from ..errors import UnknownNameError
 from .base import Parameter, Scenario, ScenarioResult  # noqa: F401
 from .ch47 import CableFailureScenario
 from .qballx4 import SquareScenario
+from .qballx4_ftc import QBALL_FTC_SCENARIOS
 from .recover import RECOVER_SCENARIOS
 
-SCENARIOS = {s.name: s for s in (SquareScenario(), CableFailureScenario(), *RECOVER_SCENARIOS)}
+SCENARIOS = {s.name: s for s in (SquareScenario(), *QBALL_FTC_SCENARIOS, CableFailureScenario(),
+                                  *RECOVER_SCENARIOS)}
 
 
 def get_scenario(name):

@@ -89,6 +89,9 @@ class ScenarioResult:
     metrics : dict
         Named numbers (SI).
     verdicts : list of afcs.assess.Verdict
+    cases : dict
+        For an experiment that compares runs (a figure's several cases):
+        case name -> its SimResult; `sim` is the headline case.
     """
 
     scenario: str
@@ -96,6 +99,7 @@ class ScenarioResult:
     sim: object
     metrics: dict
     verdicts: list = field(default_factory=list)
+    cases: dict = field(default_factory=dict)
 
     @property
     def timeseries(self):
@@ -114,9 +118,12 @@ class ScenarioResult:
 
     def to_dict(self):
         """JSON-ready summary: parameters, metrics, verdicts and stop reason."""
-        return {"scenario": self.scenario, "parameters": self.parameters, "reason": self.reason,
-                "passed": self.passed, "metrics": self.metrics,
-                "verdicts": [v.to_dict() for v in self.verdicts]}
+        out = {"scenario": self.scenario, "parameters": self.parameters, "reason": self.reason,
+               "passed": self.passed, "metrics": self.metrics,
+               "verdicts": [v.to_dict() for v in self.verdicts]}
+        if self.cases:
+            out["cases"] = {name: sim.reason for name, sim in self.cases.items()}
+        return out
 
 
 class Scenario:

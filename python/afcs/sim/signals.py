@@ -84,4 +84,10 @@ COMMON_SIGNALS = (
     Signal("r", "velocities/r-rad_sec", "rad/s", description="body yaw rate"),
     Signal("nz", "accelerations/n-pilot-z-norm", "1", -1.0,
            description="normal load factor at the pilot, g (1 in level hover)"),
+    Signal("fx", "accelerations/a-pilot-x-ft_sec2", "m/s^2", FT,
+           description="specific force at the eye point, body x (an accelerometer)"),
+    Signal("fy", "accelerations/a-pilot-y-ft_sec2", "m/s^2", FT,
+           description="specific force at the eye point, body y"),
+    Signal("fz", "accelerations/a-pilot-z-ft_sec2", "m/s^2", FT,
+           description="specific force at the eye point, body z (-g in level hover)"),
 )

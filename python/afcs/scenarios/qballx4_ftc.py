@@ -1,0 +1,156 @@
+"""Fault-tolerant tracking experiments of book ch. 5 section 4 on the Qball-X4.
+
+Each scenario flies the cases of one of the chapter's figures (fault-free,
+faulty with one law or setting, with another) in JSBSim and checks the
+chapter's claim about them as a numeric criterion, so ``afcs run NAME
+--strict`` passes exactly when the claim holds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..assess import Criterion, evaluate
+from ..errors import ParameterError
+from ..sim import Event, Simulation
+from .base import Parameter, Scenario, ScenarioResult
+from .qballx4 import LAB_LAT, LAB_LON, qballx4_geometry, square_reference
+
+
+def _fly(law_factory, reference_factory, params, faults, progress=None, duration_extra=4.0):
+    """Take off from the lab floor and fly one case.
+
+    Parameters
+    ----------
+    law_factory : callable
+        ``law_factory(geometry, reference, sim)`` -> Law.
+    reference_factory : callable
+        ``reference_factory(h0)`` -> ``(reference, t_start, t_end)``.
+    faults : sequence of (float, dict, str)
+        ``(time s, {failure property: value}, label)``.
+
+    Returns
+    -------
+    tuple
+        ``(SimResult, law, t_start, t_end)``.
+    """
+    sim = Simulation("QballX4", dt=1.0 / params["sim_rate"])
+    sim.set_initial(lat=LAB_LAT, lon=LAB_LON)
+    geo = qballx4_geometry(sim, params["height"])
+    ref, t_start, t_end = reference_factory(sim.get("h"))
+    law = law_factory(geo, ref, sim)
+    sim.add_law(law)
+    for t, values, label in faults:
+        sim.add_event(Event(t, values, label=label))
+    res = sim.run(t_end + duration_extra, progress=progress)
+    return res, law, t_start, t_end
+
+
+def tracking_metrics(df, t_from, t_to):
+    """Tracking errors between two times of a run with ``x_ref``, ``y_ref``, ``z_ref`` columns.
+
+    Returns
+    -------
+    dict
+        ``rms_error_m`` (3-D), ``rms_error_horizontal_m``, ``max_error_m``,
+        ``max_height_loss_m`` (largest drop below the height reference, >= 0).
+    """
+    d = df[(df["t"] >= t_from) & (df["t"] <= t_to)]
+    if d.empty:
+        nan = float("nan")
+        return {"rms_error_m": nan, "rms_error_horizontal_m": nan, "max_error_m": nan,
+                "max_height_loss_m": nan}
+    eh2 = (d["x"] - d["x_ref"]) ** 2 + (d["y"] - d["y_ref"]) ** 2
+    ev = d["z"] - d["z_ref"]          # down positive: positive is below the reference
+    return {"rms_error_m": float(np.sqrt((eh2 + ev ** 2).mean())),
+            "rms_error_horizontal_m": float(np.sqrt(eh2.mean())),
+            "max_error_m": float(np.sqrt(eh2 + ev ** 2).max()),
+            "max_height_loss_m": float(max(0.0, ev.max()))}
+
+
+class GSPIDThrustLossScenario(Scenario):
+    """GS-PID on the 1 m square with a loss of total thrust (ch. 5 section 4.1, Fig. 6)."""
+
+    name = "qballx4-gspid-thrust-loss"
+    vehicle = "QballX4"
+    description = ("GS-PID tracks the 1 m square; 18 % loss of all motors; gain switch after "
+                   "the FDD delay and at once (ch. 5 section 4.1, Fig. 6)")
+    parameters = (
+        Parameter("loss", 0.18, "fraction of total thrust lost", "1", 0.01, 0.6),
+        Parameter("fault_time", 9.0, "time of the loss (the square starts at 7 s)", "s", 7.0, 22.0),
+        Parameter("delay", 0.5, "FDD latency before the gain switch (ideal FDD), or the "
+                  "confirmation time of the accelerometer FDD", "s", 0.0, 5.0),
+        Parameter("fdd", "ideal", "ideal (knows the fault, reports after the delay) or imu "
+                  "(estimates the loss from the accelerometer)"),
+        Parameter("schedule", "constant", "constant (piecewise-constant gains) or interpolate"),
+        Parameter("side", 1.0, "side of the square", "m", 0.2, 5.0),
+        Parameter("height", 1.0, "hover height", "m", 0.5, 5.0),
+        Parameter("leg_time", 4.0, "time to fly one side", "s", 1.0, 30.0),
+        Parameter("law_rate", 200.0, "rate of the law (book: 200 Hz on board)", "Hz", 50.0, 400.0),
+        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+    )
+
+    def simulate(self, params, progress=None):
+        from ..laws.fdd import ScheduledDiagnosis, ThrustLossDiagnosis, ThrustLossSettings
+        from ..laws.gspid import GainScheduledPID, fault_schedule
+        from ..laws.quadrotor import CascadedPIDSettings
+
+        if params["fdd"] not in ("ideal", "imu"):
+            raise ParameterError(f"fdd {params['fdd']!r}: ideal or imu")
+        if params["schedule"] not in ("constant", "interpolate"):
+            raise ParameterError(f"schedule {params['schedule']!r}: constant or interpolate")
+        loss, tf = params["loss"], params["fault_time"]
+        health = 1.0 - loss
+        settings = CascadedPIDSettings(rate_hz=params["law_rate"])
+
+        def reference(h0):
+            return square_reference(h0, params["height"], params["side"], params["leg_time"])
+
+        def law(fdd_kind, delay, faulty):
+            def make(geo, ref, sim):
+                if fdd_kind == "imu":
+                    fdd = ThrustLossDiagnosis(geo, sim.get("propulsion/qballx4/motor-bandwidth-rad_sec"),
+                                              ThrustLossSettings(confirm_s=delay), rate_hz=params["law_rate"])
+                else:
+                    fdd = ScheduledDiagnosis([(tf, health)] if faulty else [], delay)
+                return GainScheduledPID(geo, ref, fault_schedule((health,), settings, params["schedule"]), fdd)
+            return make
+
+        fault = [(tf, {"failures/rotors/effectiveness": health}, f"{100 * loss:.0f} % thrust loss")]
+        cases, metrics, laws = {}, {}, {}
+        specs = (("fault-free", "ideal", 0.0, []), ("delayed", params["fdd"], params["delay"], fault),
+                 ("immediate", "ideal", 0.0, fault))
+        for name, kind, delay, faults in specs:
+            res, lw, t_start, t_end = _fly(law(kind, delay, bool(faults)), reference, params, faults, progress)
+            cases[name], laws[name] = res, lw
+            window = (t_start, t_end) if name == "fault-free" else (tf, t_end)
+            for k, v in tracking_metrics(res.timeseries, *window).items():
+                metrics[f"{name}.{k}"] = v
+            metrics[f"{name}.completed"] = 1.0 if res.completed else 0.0
+        sw = laws["delayed"].switched_at
+        metrics["switch_delay_s"] = float(sw - tf) if sw is not None else float("nan")
+        metrics["error_ratio_delayed_to_immediate"] = (metrics["delayed.rms_error_m"]
+                                                       / metrics["immediate.rms_error_m"])
+        criteria = [
+            Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
+            Criterion("fault-free tracking", "fault-free.rms_error_m", "<=", 0.05,
+                      "the square within 5 cm RMS without the fault"),
+            Criterion("the delay costs tracking", "error_ratio_delayed_to_immediate", ">", 1.0,
+                      "switching after the FDD delay tracks worse than switching at once (section 4.1)"),
+        ]
+        metrics["min_completed"] = min(metrics[f"{n}.completed"] for n in cases)
+        return ScenarioResult(self.name, params, cases["delayed"], metrics, evaluate(criteria, metrics), cases)
+
+    def figures(self, result):
+        from ..plots.quadrotor import cases_time_plot, cases_track_plot
+
+        return {"tracks": cases_track_plot(result),
+                "height": cases_time_plot(result, ["z", "gs_health"], ylabels=["down z [m]", "GS health"],
+                                          reference=["z_ref", None])}
+
+
+QBALL_FTC_SCENARIOS = (GSPIDThrustLossScenario(),)
+
+__all__ = ["GSPIDThrustLossScenario", "QBALL_FTC_SCENARIOS", "tracking_metrics"]
