@@ -151,6 +151,102 @@ class GSPIDThrustLossScenario(Scenario):
                                           reference=["z_ref", None])}
 
 
-QBALL_FTC_SCENARIOS = (GSPIDThrustLossScenario(),)
+def hover_reference(height, climb_time=4.0, hold=1.0):
+    """Rest on the floor, climb to `height` and hold it, as a reference factory."""
+    from ..laws import Waypoints
 
-__all__ = ["GSPIDThrustLossScenario", "QBALL_FTC_SCENARIOS", "tracking_metrics"]
+    def make(h0):
+        ref = Waypoints([0.0, hold, hold + climb_time], [(0, 0, -h0), (0, 0, -h0), (0, 0, -height)])
+        return ref, hold + climb_time, None
+    return make
+
+
+MRAC_METHODS = ("lqr", "mit", "mrac", "m-mrac")
+
+
+class MRACThrustLossScenario(Scenario):
+    """MIT, conventional and modified MRAC against LQR after a thrust loss (ch. 5 section 4.2)."""
+
+    name = "qballx4-mrac-thrust-loss"
+    vehicle = "QballX4"
+    description = ("Hover at 1 m; at 40 s a loss of total thrust (30 %, 40 %) or damage to "
+                   "propeller 4 (12 %, 16 %); LQR, MIT-rule, conventional and modified MRAC "
+                   "(ch. 5 section 4.2, Figs 7-8)")
+    parameters = (
+        Parameter("fault", "thrust", "thrust (loss of total thrust) or propeller (damage to rotor 4)"),
+        Parameter("severity", 0.3, "fraction lost (book: 0.3 and 0.4 of thrust; 0.12 and 0.16 "
+                  "of propeller 4)", "1", 0.01, 0.6),
+        Parameter("fault_time", 40.0, "time of the fault", "s", 6.0, 100.0),
+        Parameter("after", 20.0, "flight after the fault", "s", 5.0, 100.0),
+        Parameter("height", 1.0, "hover height", "m", 0.5, 5.0),
+        Parameter("law_rate", 200.0, "rate of the laws", "Hz", 50.0, 400.0),
+        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+    )
+
+    def simulate(self, params, progress=None):
+        from ..laws.mrac import MRACSettings, QuadrotorMRAC
+
+        if params["fault"] not in ("thrust", "propeller"):
+            raise ParameterError(f"fault {params['fault']!r}: thrust or propeller")
+        tf, sev = params["fault_time"], params["severity"]
+        if params["fault"] == "thrust":
+            fault = (tf, {"failures/rotors/effectiveness": 1.0 - sev}, f"{100 * sev:.0f} % thrust loss")
+        else:
+            fault = (tf, {"failures/rotor[4]/prop-damage": sev}, f"propeller 4 {100 * sev:.0f} % damaged")
+        climb = hover_reference(params["height"])
+
+        def reference(h0):
+            ref, _, _ = climb(h0)
+            return ref, 0.0, tf
+
+        cases, metrics = {}, {}
+        for method in MRAC_METHODS:
+            def make(geo, ref, sim, method=method):
+                return QuadrotorMRAC(geo, ref, MRACSettings(rate_hz=params["law_rate"], method=method))
+            res, _, _, _ = _fly(make, reference, params, [fault], progress, duration_extra=params["after"])
+            cases[method] = res
+            df = res.timeseries
+            after = df[df["t"] >= tf]
+            before = df[(df["t"] >= tf - 5.0) & (df["t"] < tf)]
+            metrics[f"{method}.max_height_loss_m"] = float(max(0.0, (after["z"] - after["z_ref"]).max()))
+            metrics[f"{method}.rms_height_error_m"] = float(np.sqrt(((after["z"] - after["z_ref"]) ** 2).mean()))
+            metrics[f"{method}.max_lateral_error_m"] = float(np.hypot(after["x"] - after["x_ref"],
+                                                                      after["y"] - after["y_ref"]).max())
+            metrics[f"{method}.hover_error_before_m"] = float(np.abs(before["z"] - before["z_ref"]).max())
+            metrics[f"{method}.completed"] = 1.0 if res.completed else 0.0
+        metrics["min_completed"] = min(metrics[f"{m}.completed"] for m in MRAC_METHODS)
+        loss = {m: metrics[f"{m}.max_height_loss_m"] for m in MRAC_METHODS}
+        metrics["worst_mrac_to_lqr"] = max(loss[m] for m in ("mit", "mrac", "m-mrac")) / loss["lqr"]
+        metrics["cmrac_to_best_other_mrac"] = loss["mrac"] / min(loss["mit"], loss["m-mrac"])
+        criteria = [Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early")]
+        if params["fault"] == "thrust":
+            criteria += [
+                Criterion("MRAC beats LQR", "worst_mrac_to_lqr", "<", 1.0,
+                          "each MRAC loses less height than the LQR baseline (section 4.2, Fig. 7)"),
+                Criterion("C-MRAC is the best MRAC", "cmrac_to_best_other_mrac", "<", 1.0,
+                          "the conventional MRAC loses less height than the MIT rule and the modified MRAC"),
+            ]
+        else:
+            metrics["cmrac_to_lqr_height"] = loss["mrac"] / loss["lqr"]
+            metrics["cmrac_to_lqr_lateral"] = (metrics["mrac.max_lateral_error_m"]
+                                               / metrics["lqr.max_lateral_error_m"])
+            criteria += [
+                Criterion("C-MRAC beats LQR in height", "cmrac_to_lqr_height", "<", 1.0,
+                          "with propeller 4 damaged, the C-MRAC holds height better (section 4.2, Fig. 8)"),
+                Criterion("C-MRAC beats LQR sideways", "cmrac_to_lqr_lateral", "<", 1.0,
+                          "and holds position better along y (Fig. 8)"),
+            ]
+        return ScenarioResult(self.name, params, cases["mrac"], metrics, evaluate(criteria, metrics), cases)
+
+    def figures(self, result):
+        from ..plots.quadrotor import cases_time_plot
+
+        return {"height": cases_time_plot(result, ["z"], reference=["z_ref"], ylabels=["down z [m]"]),
+                "position": cases_time_plot(result, ["x", "y"], reference=["x_ref", "y_ref"],
+                                            ylabels=["north x [m]", "east y [m]"])}
+
+
+QBALL_FTC_SCENARIOS = (GSPIDThrustLossScenario(), MRACThrustLossScenario())
+
+__all__ = ["GSPIDThrustLossScenario", "MRACThrustLossScenario", "QBALL_FTC_SCENARIOS", "hover_reference",
+           "tracking_metrics"]
