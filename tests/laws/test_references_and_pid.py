@@ -36,3 +36,32 @@ def test_pid_integral_clamps_and_derivative_acts_on_rate():
     pid.reset()
     assert pid(0.0, 0.0) == 0.0
     assert not math.isnan(PID(PIDGains(kp=1.0), 0.01)(1.0, 0.0))
+
+
+def test_circle_derivatives_are_consistent():
+    import numpy as np
+
+    from afcs.laws.references import Circle
+
+    c = Circle((1.0, 2.0, -3.0), radius=1.5, period=8.0, t_start=1.0, ramp=2.0, start_angle=0.7)
+    assert c(0.0).pos == (1.0, 2.0, -3.0) and c(0.5).vel == (0.0, 0.0, 0.0)
+    h = 1e-5
+    for t in (1.5, 2.5, 3.0, 6.0):
+        v = (np.array(c(t + h).pos) - np.array(c(t - h).pos)) / (2 * h)
+        a = (np.array(c(t + h).vel) - np.array(c(t - h).vel)) / (2 * h)
+        assert np.allclose(v, c(t).vel, atol=1e-8) and np.allclose(a, c(t).acc, atol=1e-7)
+    # on the circle at every time, at full rate once spun up
+    for t in (2.0, 4.0, 9.0):
+        p = c(t).pos
+        assert np.hypot(p[0] - c.centre[0], p[1] - c.centre[1]) == pytest.approx(1.5)
+    assert np.hypot(*c(5.0).vel[:2]) == pytest.approx(1.5 * 2 * np.pi / 8.0)
+
+
+def test_command_filter_tracks_with_its_derivatives():
+    from afcs.laws.quadrotor import CommandFilter
+
+    f = CommandFilter(omega=40.0)
+    f.reset(0.0)
+    for _ in range(400):
+        y, dy, ddy = f(1.0, 0.005)
+    assert y == pytest.approx(1.0, abs=1e-6) and abs(dy) < 1e-4

@@ -35,3 +35,44 @@ def test_gspid_error_grows_with_the_switching_delay(fdd):
 def test_gspid_rejects_unknown_settings():
     with pytest.raises(ParameterError, match="ideal or imu"):
         get_scenario("qballx4-gspid-thrust-loss").run(fdd="oracle")
+
+
+@pytest.mark.parametrize("damage", [0.16, 0.12])
+def test_smc_holds_the_square_through_propeller_damage(damage):
+    """Section 4.3, Fig. 9: a very small z deviation when propeller 4 is damaged at 20 s."""
+    r = get_scenario("qballx4-smc-square").run(damage=damage)
+    assert r.passed, [v for v in r.verdicts if not v.passed]
+    m = r.metrics
+    # the damage is felt (the deviation is not zero) and the integral surfaces take it out
+    assert m["damaged.z_deviation_after_fault_m"] > 5 * m["fault-free.z_deviation_after_fault_m"]
+    df = r.cases["damaged"].timeseries
+    assert abs((df["z"] - df["z_ref"]).iloc[-1]) < 0.005
+
+
+def test_smc_cannot_hide_a_heavy_damage():
+    """The criteria can fail: a quarter of propeller 4 gone, on a 1 m square, breaks the 5 cm reading."""
+    r = get_scenario("qballx4-smc-square").run(damage=0.25, side=1.0)
+    assert not r.passed
+
+
+@pytest.fixture(scope="module")
+def bsc():
+    return get_scenario("qballx4-bsc-circle").run()
+
+
+def test_bsc_book_case_meets_the_chapter_claims(bsc):
+    """Section 4.4, Fig. 10: with (1, 3) the loss shows in z, x and y barely move; (5, 30) shrinks every error."""
+    m = bsc.metrics
+    assert bsc.passed, [v for v in bsc.verdicts if not v.passed]
+    assert m["low-fault.rms_z_m"] > 1.0              # the low gains sag: stiffness 1 + k1 k2 = 4 1/s^2
+    assert m["low-fault.rms_x_m"] < 0.1 and m["low-fault.rms_y_m"] < 0.1
+    assert m["high-fault.rms_z_m"] < 0.1 * m["low-fault.rms_z_m"]
+    # the sag matches the linear error dynamics: g * loss / (1 - loss) / (1 + k1 k2) at the end
+    df = bsc.cases["low-fault"].timeseries
+    sag = (df["z"] - df["z_ref"]).iloc[-1]
+    assert sag == pytest.approx(9.80 * 0.5 / 0.5 / 4.0, rel=0.05)
+
+
+@pytest.mark.parametrize("kw", [dict(loss=0.3, radius=2.0), dict(period=6.0)])
+def test_bsc_claims_hold_on_other_circles(kw):
+    assert get_scenario("qballx4-bsc-circle").run(**kw).passed

@@ -37,7 +37,7 @@ def lqr_gain(a, b, q, r):
     Examples
     --------
     >>> k = lqr_gain([[0, 1], [0, 0]], [[0], [1]], [[16, 0], [0, 5]], [[1]])
-    >>> [round(v, 6) for v in k.ravel()]
+    >>> [round(float(v), 6) for v in k.ravel()]
     [4.0, 3.605551]
     """
     a, b, q, r = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (a, b, q, r))

@@ -39,6 +39,10 @@ class QuadrotorGeometry:
         Reaction torque per unit thrust, m (K_psi / K).
     pwm_max : float
         Largest PWM a rotor accepts.
+    drag : float
+        Translational drag coefficient k_x = k_y = k_z of eq. (1), N s/m.
+    rot_drag : float
+        Rotational drag k_p = k_q = k_r of eq. (1), N m s/rad.
     """
 
     mass: float
@@ -50,6 +54,8 @@ class QuadrotorGeometry:
     motor_gain: float
     torque_ratio: float
     pwm_max: float
+    drag: float = 0.0
+    rot_drag: float = 0.0
 
     @property
     def hover_pwm(self):
@@ -170,3 +176,186 @@ class CascadedPID(Law):
         u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in (x / eff for x in u)]
         return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": xr, "y_ref": yr,
                 "z_ref": zr, "phi_cmd": phi_c, "theta_cmd": theta_c}
+
+
+def thrust_and_attitude(accel, psi, gravity, max_tilt):
+    """Specific thrust and roll/pitch that give a demanded acceleration.
+
+    Parameters
+    ----------
+    accel : (float, float, float)
+        Acceleration demanded from the thrust, north-east-down, m/s^2
+        (gravity is added here).
+    psi : float
+        Heading, rad.
+    gravity : float
+        m/s^2.
+    max_tilt : float
+        Bound on roll and pitch, rad.
+
+    Returns
+    -------
+    tuple
+        ``(specific thrust along -body z for level flight, m/s^2; phi; theta)``:
+        the thrust must still be divided by cos(phi) cos(theta). These are the
+        book's virtual inputs u_x, u_y of eqs (43) and (57) solved for the angles.
+
+    Examples
+    --------
+    >>> lift, phi, theta = thrust_and_attitude((0.0, 0.0, 0.0), 0.0, 9.8, 0.5)
+    >>> lift, phi, theta
+    (9.8, 0.0, -0.0)
+    """
+    a_n, a_e, a_d = accel
+    lift = gravity - a_d
+    if lift < 0.1 * gravity:
+        lift = 0.1 * gravity
+    c, s = math.cos(psi), math.sin(psi)
+    theta = math.atan2(-(c * a_n + s * a_e), lift)
+    theta = max_tilt if theta > max_tilt else (-max_tilt if theta < -max_tilt else theta)
+    phi = math.atan2((c * a_e - s * a_n) * math.cos(theta), lift)
+    phi = max_tilt if phi > max_tilt else (-max_tilt if phi < -max_tilt else phi)
+    return lift, phi, theta
+
+
+class CommandFilter:
+    """Second-order filter giving a command, its rate and its acceleration.
+
+    ``y'' = w^2 (x - y) - 2 zeta w y'``: the derivatives a tracking law needs of
+    an attitude it computed rather than planned (command-filtered design).
+
+    Parameters
+    ----------
+    omega : float
+        Natural frequency, rad/s.
+    zeta : float
+        Damping ratio.
+    """
+
+    def __init__(self, omega=40.0, zeta=1.0):
+        self.omega, self.zeta = float(omega), float(zeta)
+        self.reset(0.0)
+
+    def reset(self, value):
+        self.y, self.dy, self.ddy = float(value), 0.0, 0.0
+
+    def __call__(self, x, dt):
+        """Advance by `dt` s toward `x`; returns ``(y, y', y'')``."""
+        w, z = self.omega, self.zeta
+        self.ddy = w * w * (x - self.y) - 2.0 * z * w * self.dy
+        # semi-implicit Euler: stable for w dt < 2
+        self.dy += dt * self.ddy
+        self.y += dt * self.dy
+        return self.y, self.dy, self.ddy
+
+
+def euler_rates(phi, theta, p, q, r):
+    """Euler angle rates (phi', theta', psi') from body rates (inverse of eq. 3), rad/s."""
+    sp, cp = math.sin(phi), math.cos(phi)
+    ct = math.cos(theta)
+    ct = ct if abs(ct) > 1e-3 else 1e-3
+    tt = math.sin(theta) / ct
+    return p + (q * sp + r * cp) * tt, q * cp - r * sp, (q * sp + r * cp) / ct
+
+
+class QuadrotorTrackingLaw(Law):
+    """Base of full-state tracking laws on the nonlinear model (4), eq. (34).
+
+    A subclass gives :meth:`position_law` (the accelerations to demand from
+    the thrust) and :meth:`attitude_law` (the angular accelerations); this
+    class supplies what both sliding-mode (eq. 43) and backstepping (eq. 57)
+    share: the virtual inputs u_x, u_y solved for the roll and pitch to
+    command (:func:`thrust_and_attitude`), those commands' rates through a
+    :class:`CommandFilter`, the drag and gyroscopic terms of eq. (43), the
+    thrust divided by cos(phi) cos(theta), and the mixing to PWMs.
+
+    Parameters
+    ----------
+    geometry : QuadrotorGeometry
+    reference : callable
+        ``reference(t)`` -> ``(pos, vel, acc)``, north-east-down.
+    rate_hz : float
+    max_tilt : float
+        rad.
+    heading : float, optional
+        Heading to hold, rad (default: the heading at reset).
+    filter_omega : float
+        Bandwidth of the attitude-command filter, rad/s.
+    motor_bandwidth : float, optional
+        When given (rad/s, the w of eq. 7), each PWM is led by the inverse
+        of the motor lag, ``u + u'/w``, so that the thrusts follow the law
+        without the lag: model (34) has no motor dynamics, and gains as high
+        as section 4.4's (5, 30) need none.
+    """
+
+    measures = ("x", "y", "z", "vn", "ve", "vd", "phi", "theta", "psi", "p", "q", "r")
+    commands = ("pwm1", "pwm2", "pwm3", "pwm4")
+    logs = ("x_ref", "y_ref", "z_ref", "phi_cmd", "theta_cmd", "psi_cmd")
+
+    def __init__(self, geometry, reference, rate_hz=200.0, max_tilt=math.radians(30.0), heading=None,
+                 filter_omega=40.0, motor_bandwidth=None):
+        self.geometry, self.reference = geometry, reference
+        self.rate_hz, self.dt = float(rate_hz), 1.0 / float(rate_hz)
+        self.max_tilt, self.heading = max_tilt, heading
+        self._filters = [CommandFilter(filter_omega) for _ in range(3)]
+        self._psi_ref = heading if heading is not None else 0.0
+        self.motor_bandwidth = motor_bandwidth
+        self._u_prev = None
+
+    def reset(self, t0, m):
+        if m is None:
+            return
+        if self.heading is None:
+            self._psi_ref = m["psi"]
+        for f, v in zip(self._filters, (m["phi"], m["theta"], self._psi_ref)):
+            f.reset(v)
+        self._u_prev = None
+        self.reset_law(m)
+
+    def reset_law(self, m):
+        """Clear the subclass's integrators (called at reset)."""
+
+    def position_law(self, ref, pos, vel, dt):
+        """Accelerations (north, east, down) to demand from the thrust, m/s^2."""
+        raise TypeError(f"{type(self).__name__} must define position_law()")
+
+    def attitude_law(self, cmd, angles, rates, dt):
+        """Euler angular accelerations (phi, theta, psi) to demand, rad/s^2.
+
+        `cmd` is three ``(angle, rate, acceleration)`` of the filtered commands.
+        """
+        raise TypeError(f"{type(self).__name__} must define attitude_law()")
+
+    def step(self, t, m):
+        g, dt = self.geometry, self.dt
+        ref = self.reference(t)
+        pos, vel = (m["x"], m["y"], m["z"]), (m["vn"], m["ve"], m["vd"])
+        a = self.position_law(ref, pos, vel, dt)
+        k = g.drag / g.mass                 # eq. (43): + k_x x7 / m
+        a = (a[0] + k * vel[0], a[1] + k * vel[1], a[2] + k * vel[2])
+        psi_c = self._psi_ref
+        lift, phi_c, theta_c = thrust_and_attitude(a, psi_c, g.gravity, self.max_tilt)
+        cmd = [f(v, dt) for f, v in zip(self._filters, (phi_c, theta_c, psi_c))]
+        phi, theta = m["phi"], m["theta"]
+        p, q, r = m["p"], m["q"], m["r"]
+        rates = euler_rates(phi, theta, p, q, r)
+        d = m["psi"] - psi_c
+        psi = psi_c + math.atan2(math.sin(d), math.cos(d))      # heading within pi of the command
+        alpha = self.attitude_law(cmd, (phi, theta, psi), rates, dt)
+        # eq. (43)'s moments: J alpha less the Coriolis terms, plus the rotational drag
+        kr = g.rot_drag
+        roll = g.ixx * alpha[0] - (g.iyy - g.izz) * q * r + kr * p
+        pitch = g.iyy * alpha[1] - (g.izz - g.ixx) * p * r + kr * q
+        yaw = g.izz * alpha[2] - (g.ixx - g.iyy) * p * q + kr * r
+        tilt_cos = math.cos(phi) * math.cos(theta)
+        thrust = g.mass * lift / (tilt_cos if tilt_cos > 0.5 else 0.5)
+        u = g.mix(thrust, roll, pitch, yaw)
+        if self.motor_bandwidth:
+            prev = self._u_prev if self._u_prev is not None else u
+            self._u_prev = u
+            lead = 1.0 / (self.motor_bandwidth * dt)
+            u = [v + lead * (v - w) for v, w in zip(u, prev)]
+        top = g.pwm_max
+        u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in u]
+        return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": ref[0][0], "y_ref": ref[0][1],
+                "z_ref": ref[0][2], "phi_cmd": phi_c, "theta_cmd": theta_c, "psi_cmd": psi_c}

@@ -44,7 +44,9 @@ def qballx4_geometry(sim, height=1.0):
         ixx=mp["ixx"], iyy=mp["iyy"], izz=mp["izz"],
         arm=-sim.get("external_reactions/rotor2/location-x-in") * INCH,  # rotor 2: the front one
         motor_gain=k, torque_ratio=sim.get("propulsion/qballx4/yaw-torque-gain-Nm") / k,
-        pwm_max=sim.get("propulsion/qballx4/pwm-max"))
+        pwm_max=sim.get("propulsion/qballx4/pwm-max"),
+        drag=sim.get("aero/qballx4/k-translation-N_sec_m"),
+        rot_drag=sim.get("aero/qballx4/k-rotation-Nm_sec_rad"))
 
 
 def hover_simulation(h=1.0, dt=1.0 / 400.0, lat=LAB_LAT, lon=LAB_LON):

@@ -246,7 +246,167 @@ class MRACThrustLossScenario(Scenario):
                                             ylabels=["north x [m]", "east y [m]"])}
 
 
-QBALL_FTC_SCENARIOS = (GSPIDThrustLossScenario(), MRACThrustLossScenario())
+class SMCSquareScenario(Scenario):
+    """Integral sliding-mode control on the 1.5 m square, propeller 4 damaged at 20 s (ch. 5 section 4.3)."""
 
-__all__ = ["GSPIDThrustLossScenario", "MRACThrustLossScenario", "QBALL_FTC_SCENARIOS", "hover_reference",
-           "tracking_metrics"]
+    name = "qballx4-smc-square"
+    vehicle = "QballX4"
+    description = ("Integral SMC (passive FTC) tracks a 1.5 m square; propeller 4 damaged at 20 s "
+                   "(ch. 5 section 4.3, Fig. 9)")
+    parameters = (
+        Parameter("damage", 0.16, "fraction of propeller 4's thrust lost (the chapter does not say; "
+                  "0.16 is section 4.2's larger damage)", "1", 0.0, 0.5),
+        Parameter("fault_time", 20.0, "time of the damage (the square runs 7-27 s)", "s", 7.0, 27.0),
+        Parameter("side", 1.5, "side of the square", "m", 0.2, 5.0),
+        Parameter("height", 1.0, "hover height", "m", 0.5, 5.0),
+        Parameter("leg_time", 4.0, "time to fly one side", "s", 1.0, 30.0),
+        Parameter("law_rate", 200.0, "rate of the law", "Hz", 50.0, 400.0),
+        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+    )
+    #: "very small deviation in z": our reading, 5 cm on a 1 m hover
+    Z_DEVIATION_LIMIT = 0.05
+
+    def simulate(self, params, progress=None):
+        from ..laws.smc import SlidingModeController, SMCSettings
+
+        tf = params["fault_time"]
+
+        def reference(h0):
+            return square_reference(h0, params["height"], params["side"], params["leg_time"])
+
+        def make(geo, ref, sim):
+            return SlidingModeController(geo, ref, SMCSettings(rate_hz=params["law_rate"]))
+
+        fault = [(tf, {"failures/rotor[4]/prop-damage": params["damage"]},
+                  f"propeller 4 {100 * params['damage']:.0f} % damaged")]
+        cases, metrics = {}, {}
+        for name, faults in (("fault-free", []), ("damaged", fault)):
+            res, _, t_start, t_end = _fly(make, reference, params, faults, progress)
+            cases[name] = res
+            for k, v in tracking_metrics(res.timeseries, t_start, t_end).items():
+                metrics[f"{name}.{k}"] = v
+            metrics[f"{name}.completed"] = 1.0 if res.completed else 0.0
+            df = res.timeseries
+            w = df[(df["t"] >= tf) & (df["t"] <= tf + 3.0)]
+            metrics[f"{name}.z_deviation_after_fault_m"] = float((w["z"] - w["z_ref"]).abs().max())
+        metrics["min_completed"] = min(metrics["fault-free.completed"], metrics["damaged.completed"])
+        criteria = [
+            Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
+            Criterion("tracks the square", "fault-free.rms_error_m", "<=", 0.05, "within 5 cm RMS without the fault"),
+            Criterion("tracks it damaged", "damaged.rms_error_m", "<=", 0.05, "and with propeller 4 damaged"),
+            Criterion("small height deviation", "damaged.z_deviation_after_fault_m", "<=", self.Z_DEVIATION_LIMIT,
+                      "a very small deviation in z at the damage (section 4.3; 5 cm is our reading)"),
+        ]
+        return ScenarioResult(self.name, params, cases["damaged"], metrics, evaluate(criteria, metrics), cases)
+
+    def figures(self, result):
+        from ..plots.quadrotor import cases_time_plot, cases_track_plot
+
+        return {"tracks": cases_track_plot(result),
+                "position": cases_time_plot(result, ["x", "y", "z"], reference=["x_ref", "y_ref", "z_ref"],
+                                            ylabels=["north x [m]", "east y [m]", "down z [m]"])}
+
+
+class BSCCircleScenario(Scenario):
+    """Backstepping on a circle, the first actuator at half effectiveness from 5 s, two gain pairs (ch. 5 4.4).
+
+    The "first actuator" is read as the first control input of eq. (9), the
+    total thrust u_z (the z error is what the chapter sees grow): with a 50 %
+    loss of rotor 1 alone the Qball-X4 flips under the (1, 3) gains, whose
+    attitude stiffness 1 + k1 k2 = 4 1/s^2 cannot hold the 11 rad/s^2 pitch
+    imbalance. The loss acts through ``failures/rotors/effectiveness``.
+    """
+
+    name = "qballx4-bsc-circle"
+    vehicle = "QballX4"
+    description = ("Backstepping tracks a circle; 50 % loss of the total thrust u_z at 5 s; gains (1, 3) "
+                   "and (5, 30) (ch. 5 section 4.4, Fig. 10)")
+    parameters = (
+        Parameter("loss", 0.5, "loss of effectiveness of the first actuator, the total thrust u_z", "1",
+                  0.05, 0.55),
+        Parameter("fault_time", 5.0, "time of the loss", "s", 1.0, 30.0),
+        Parameter("radius", 1.0, "circle radius (ours: the chapter does not say)", "m", 0.2, 5.0),
+        Parameter("period", 10.0, "time for one turn (ours)", "s", 4.0, 60.0),
+        Parameter("height", 5.0, "height of the circle (ours: the (1, 3) gains sag 2.5 m under the loss)",
+                  "m", 0.5, 20.0),
+        Parameter("duration", 20.0, "length of the run", "s", 8.0, 120.0),
+        Parameter("low_k1", 1.0, "the low gain pair", "", 0.1, 50.0),
+        Parameter("low_k2", 3.0, "", "", 0.1, 100.0),
+        Parameter("high_k1", 5.0, "the high gain pair", "", 0.1, 50.0),
+        Parameter("high_k2", 30.0, "", "", 0.1, 100.0),
+        Parameter("law_rate", 200.0, "rate of the law", "Hz", 50.0, 400.0),
+        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+    )
+
+    def simulate(self, params, progress=None):
+        from ..laws.backstepping import BacksteppingController, BSCSettings
+        from ..laws.references import Circle
+        from .qballx4 import hover_simulation
+
+        tf, h = params["fault_time"], params["height"]
+        cases, metrics = {}, {}
+        for gains in ("low", "high"):
+            k1, k2 = params[f"{gains}_k1"], params[f"{gains}_k2"]
+            for faulty in (False, True):
+                # a simulation in the chapter: it starts in a trimmed hover at the circle's start
+                sim, geo = hover_simulation(h, dt=1.0 / params["sim_rate"])
+                ref = Circle((0.0, 0.0, -h), params["radius"], params["period"], t_start=0.0, ramp=2.0)
+                bw = sim.get("propulsion/qballx4/motor-bandwidth-rad_sec")
+                sim.add_law(BacksteppingController(geo, ref, BSCSettings(rate_hz=params["law_rate"], k1=k1, k2=k2,
+                                                                        motor_bandwidth=bw)))
+                if faulty:
+                    sim.add_event(Event(tf, {"failures/rotors/effectiveness": 1.0 - params["loss"]},
+                                        label=f"u_z -{100 * params['loss']:.0f} %"))
+                res = sim.run(params["duration"], progress=progress)
+                name = f"{gains}-{'fault' if faulty else 'fault-free'}"
+                cases[name] = res
+                metrics.update({f"{name}.{k}": v for k, v in _axis_errors(res.timeseries, tf).items()})
+                metrics[f"{name}.completed"] = 1.0 if res.completed else 0.0
+        metrics["min_completed"] = min(v for k, v in metrics.items() if k.endswith(".completed"))
+
+        def growth(g, a):
+            return metrics[f"{g}-fault.rms_{a}"] - metrics[f"{g}-fault-free.rms_{a}"]
+        metrics["low.z_increase_m"] = growth("low", "z_m")
+        metrics["low.xy_increase_m"] = max(growth("low", "x_m"), growth("low", "y_m"))
+        metrics["low.z_to_xy_increase"] = metrics["low.z_increase_m"] / max(metrics["low.xy_increase_m"], 1e-9)
+        axes = ("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad")
+        metrics["high_to_low_fault_error"] = max(metrics[f"high-fault.rms_{a}"] / metrics[f"low-fault.rms_{a}"]
+                                                 for a in axes)
+        criteria = [
+            Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
+            Criterion("the fault shows in z", "low.z_to_xy_increase", ">", 5.0,
+                      "with gains (1, 3) the fault grows the RMS z error far more than the x and y errors "
+                      "(section 4.4, Fig. 10(a): 'slightly' against 'greatly', read as 5 times)"),
+            Criterion("higher gains help", "high_to_low_fault_error", "<", 1.0,
+                      "with gains (5, 30) every position and angle error under the fault is smaller "
+                      "(Figs 10(c)-(d))"),
+        ]
+        return ScenarioResult(self.name, params, cases["low-fault"], metrics, evaluate(criteria, metrics), cases)
+
+    def figures(self, result):
+        from ..plots.quadrotor import cases_time_plot
+
+        return {"position-errors": cases_time_plot(result, ["err_x", "err_y", "err_z"],
+                                                   ylabels=["x error [m]", "y error [m]", "z error [m]"]),
+                "angle-errors": cases_time_plot(result, ["err_roll", "err_pitch", "err_yaw"], scale=180 / math.pi,
+                                                ylabels=["roll error [deg]", "pitch error [deg]", "yaw error [deg]"])}
+
+
+def _axis_errors(df, t_from):
+    """RMS tracking error per axis after `t_from` (positions against the reference, angles
+    against the law's commands); adds the error columns to `df` for the figures."""
+    df["err_x"], df["err_y"], df["err_z"] = df["x_ref"] - df["x"], df["y_ref"] - df["y"], df["z_ref"] - df["z"]
+    df["err_roll"], df["err_pitch"] = df["phi_cmd"] - df["phi"], df["theta_cmd"] - df["theta"]
+    d = df["psi_cmd"] - df["psi"]
+    df["err_yaw"] = np.arctan2(np.sin(d), np.cos(d))
+    w = df[df["t"] >= t_from]
+    names = {"err_x": "x_m", "err_y": "y_m", "err_z": "z_m", "err_roll": "roll_rad", "err_pitch": "pitch_rad",
+             "err_yaw": "yaw_rad"}
+    return {f"rms_{v}": float(np.sqrt((w[k] ** 2).mean())) for k, v in names.items()}
+
+
+QBALL_FTC_SCENARIOS = (GSPIDThrustLossScenario(), MRACThrustLossScenario(), SMCSquareScenario(),
+                       BSCCircleScenario())
+
+__all__ = ["BSCCircleScenario", "GSPIDThrustLossScenario", "MRACThrustLossScenario", "QBALL_FTC_SCENARIOS",
+           "SMCSquareScenario", "hover_reference", "tracking_metrics"]
