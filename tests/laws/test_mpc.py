@@ -1,0 +1,85 @@
+"""NMPC and the moving-horizon fault estimator on the compiled Qball-X4 model (book ch. 5 section 3.5)."""
+
+import numpy as np
+import pytest
+
+from afcs.errors import ParameterError
+from afcs.laws.mpc import (LocalFrame, MHESettings, MovingHorizonEstimator, discrete_dynamics, local_dynamics,
+                           local_state)
+from afcs.model import load
+from afcs.scenarios import get_scenario
+from afcs.scenarios.qballx4 import hover_simulation
+
+
+@pytest.fixture(scope="module")
+def model():
+    return load("QballX4", bare=True)
+
+
+def test_the_prediction_model_is_the_jsbsim_model(model):
+    """The NMPC predicts with the XML compiled to CasADi: 1 s of an uneven PWM step agrees with JSBSim.
+
+    JSBSim at 2 kHz: at 400 Hz its own integration error is 1.5 % of this fast tumble.
+    """
+    sim, geo = hover_simulation(2.0, dt=1.0 / 2000.0)
+    sim.initialize()
+    u = np.array([1.04, 0.98, 1.02, 0.97]) * geo.hover_pwm
+    keys = ("x", "y", "h", "u", "v", "w", "phi", "theta", "psi", "p", "q", "r")
+    m = {k: sim.get(k) for k in keys}
+    x = local_state(model, m, [geo.hover_pwm] * 4)
+    F = local_dynamics(discrete_dynamics(model, 0.1, substeps=4), model,
+                       LocalFrame(sim.get("position/lat-geod-rad"), sim.get("position/long-gc-rad")))
+    for i, v in enumerate(u, 1):
+        sim.set(f"pwm{i}", v)
+    for _ in range(10):
+        x = np.array(F(x, u, np.ones(4))).ravel()
+        for _ in range(200):
+            sim.fdm.run()
+    got = {k: sim.get(k) for k in keys}
+    ix = {k: model.index("x", k) for k in model.states}
+    assert abs(x[ix["h"]] - got["h"]) < 2e-3
+    assert abs(x[ix["lat"]] - got["x"]) < 2e-3 and abs(x[ix["lon"]] - got["y"]) < 2e-3
+    for k in ("phi", "theta", "p", "q", "r", "u", "v", "w"):
+        assert abs(x[ix[k]] - got[k]) < 4e-3 * (1 + abs(got[k])), k
+    d = x[ix["psi"]] - got["psi"]
+    assert abs(np.arctan2(np.sin(d), np.cos(d))) < 2e-3
+    assert abs(got["phi"]) > 0.05 and abs(got["theta"]) > 0.05       # the step did something
+
+
+@pytest.mark.parametrize("alpha,seed", [((0.9, 0.7, 0.8, 1.0), 1), ((1.0, 0.55, 0.95, 0.75), 7)])
+def test_mhe_finds_alpha_from_a_short_window(model, alpha, seed):
+    """Driven by small random PWMs about the hover, a 1 s window pins alpha down to 1e-3."""
+    est = MovingHorizonEstimator(model, 0.1, MHESettings())
+    F = local_dynamics(discrete_dynamics(model, 0.1), model, LocalFrame(0.7, 0.0))
+    hp = 1.4 * 9.806 / (4 * 120)
+    x = local_state(model, dict(x=0, y=0, h=2, u=0, v=0, w=0, phi=0, theta=0, psi=0.3, p=0, q=0, r=0), [hp] * 4)
+    rng = np.random.default_rng(seed)
+    u_prev = None
+    for k in range(15):
+        a = est.update(0.1 * k, x, u_prev)
+        u = hp / np.array(alpha) * (1 + 0.02 * rng.normal(size=4))
+        x = np.array(F(x, u, np.array(alpha))).ravel()
+        u_prev = u
+    assert np.allclose(a, alpha, atol=1e-3)
+
+
+@pytest.fixture(scope="module")
+def mpc_case():
+    return get_scenario("qballx4-mpc-fault").run()
+
+
+def test_book_case_estimation_makes_the_difference(mpc_case):
+    """Section 4.5, Fig. 11: without alpha the NMPC misses (2, 3, 4) m; with the MHE's alpha it reaches it."""
+    m = mpc_case.metrics
+    assert mpc_case.passed, [v for v in mpc_case.verdicts if not v.passed]
+    assert m["estimated.final_error_m"] < 0.1 < 0.5 < m["no-estimate.final_error_m"]
+    assert m["alpha_converged_s"] <= 1.5 and m["alpha_error_final"] < 0.005
+    df = mpc_case.cases["estimated"].timeseries
+    late = df[df["t"] > 15.0]
+    assert np.allclose(late[["alpha1", "alpha2", "alpha3", "alpha4"]].iloc[-1], (0.9, 0.7, 0.8, 1.0), atol=0.005)
+    assert (mpc_case.cases["fault-free"].timeseries["mpc_ok"] == 1.0).mean() > 0.95
+
+
+def test_alpha_parameter_is_checked():
+    with pytest.raises(ParameterError, match="four"):
+        get_scenario("qballx4-mpc-fault").run(alpha="0.9,0.7")
