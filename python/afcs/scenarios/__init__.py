@@ -5,10 +5,12 @@ from .base import Parameter, Scenario, ScenarioResult  # noqa: F401
 from .ch47 import CableFailureScenario
 from .qballx4 import SquareScenario
 from .qballx4_ftc import QBALL_FTC_SCENARIOS
+from .qballx4_ftpr import FTPRScenario
 from .qballx4_mpc import MPCFaultScenario
 from .recover import RECOVER_SCENARIOS
 
-SCENARIOS = {s.name: s for s in (SquareScenario(), *QBALL_FTC_SCENARIOS, MPCFaultScenario(), CableFailureScenario(),
+SCENARIOS = {s.name: s for s in (SquareScenario(), *QBALL_FTC_SCENARIOS, MPCFaultScenario(), FTPRScenario(),
+                                  CableFailureScenario(),
                                   *RECOVER_SCENARIOS)}
 
 
