@@ -94,3 +94,17 @@ def test_ftpr_other_move_and_loss():
 def test_ftpr_reports_an_infeasible_replan_clearly():
     with pytest.raises(ParameterError, match="no re-plan"):
         get_scenario("qballx4-ftpr").run(reading="rho-tmax")
+
+
+def test_replanning_says_when_it_does_not_converge():
+    book = ThrustMargins.book(QBALL.mass, QBALL.gravity)
+    nominal = plan_rest_to_rest(QBALL, (0, 0), (20, -30), -1.0, book.limits())
+    with pytest.raises(ValueError, match="did not converge"):
+        replan(QBALL, nominal, 2.5, book.limits((0, 0, 0, 0.25)), max_iter=3)
+
+
+def test_north_moves_use_the_pitch_inertia():
+    """x is flown by pitching (inertia about body y), y by rolling (about body x)."""
+    v = PlanVehicle(mass=1.4, gravity=9.81, arm=0.2, ixx=0.01, iyy=0.04)
+    m = ThrustMargins(0.1).limits()
+    assert minimal_time(v, 10.0, 0.0, m) == pytest.approx(minimal_time(v, 0.0, 10.0, m) * 4 ** 0.25)

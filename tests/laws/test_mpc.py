@@ -8,7 +8,7 @@ from afcs.laws.mpc import (LocalFrame, MHESettings, MovingHorizonEstimator, disc
                            local_state)
 from afcs.model import load
 from afcs.scenarios import get_scenario
-from afcs.scenarios.qballx4 import hover_simulation
+from afcs.scenarios.qballx4 import LAB_LAT, LAB_LON, hover_simulation
 
 
 @pytest.fixture(scope="module")
@@ -49,8 +49,9 @@ def test_the_prediction_model_is_the_jsbsim_model(model):
 @pytest.mark.parametrize("alpha,seed", [((0.9, 0.7, 0.8, 1.0), 1), ((1.0, 0.55, 0.95, 0.75), 7)])
 def test_mhe_finds_alpha_from_a_short_window(model, alpha, seed):
     """Driven by small random PWMs about the hover, a 1 s window pins alpha down to 1e-3."""
-    est = MovingHorizonEstimator(model, 0.1, MHESettings())
-    F = local_dynamics(discrete_dynamics(model, 0.1), model, LocalFrame(0.7, 0.0))
+    frame = LocalFrame(LAB_LAT, LAB_LON)
+    est = MovingHorizonEstimator(model, 0.1, frame, MHESettings())
+    F = local_dynamics(discrete_dynamics(model, 0.1), model, frame)
     hp = 1.4 * 9.806 / (4 * 120)
     x = local_state(model, dict(x=0, y=0, h=2, u=0, v=0, w=0, phi=0, theta=0, psi=0.3, p=0, q=0, r=0), [hp] * 4)
     rng = np.random.default_rng(seed)
@@ -60,7 +61,7 @@ def test_mhe_finds_alpha_from_a_short_window(model, alpha, seed):
         u = hp / np.array(alpha) * (1 + 0.02 * rng.normal(size=4))
         x = np.array(F(x, u, np.array(alpha))).ravel()
         u_prev = u
-    assert np.allclose(a, alpha, atol=1e-3)
+    assert np.allclose(a, alpha, atol=2e-4)
 
 
 @pytest.fixture(scope="module")

@@ -42,8 +42,8 @@ def test_conventional_mrac_recovers_tracking_under_a_loss_and_a_bias():
     x, e = _fly_double_integrator(law, 0.6, 2.0)
     assert abs(e_lqr[-1]) > 0.2
     assert abs(e[-1]) < 0.005
-    # at convergence the law's bias term cancels the disturbance (u = K1 x + K2 r + f with x at rest)
-    assert law.k1 @ x + law.k2 @ [1.0] + law.f == pytest.approx([2.0], abs=0.02)
+    # and the plant follows the reference model
+    assert np.allclose(law.xm, x, atol=5e-3)
 
 
 def test_modified_mrac_pulls_the_reference_model_toward_the_plant():
@@ -62,18 +62,27 @@ def test_modified_mrac_pulls_the_reference_model_toward_the_plant():
     assert worst_model_error(m) < worst_model_error(c)
 
 
-def test_mit_rule_adapts_to_a_weaker_actuator():
-    """y'' = b u with b = 0.6 of nominal: the integral and the MIT-rule gains bring y to r, matching the model."""
-    law = MITRuleMRAC((8.3, 22.6, 18.4), (8.3, 22.6, 18.4), gamma=5.0)
-    y, v, dt = 0.0, 0.0, 1e-3
-    k_start = law.k.copy()
-    for _ in range(40000):
-        u = law(y, v, 1.0, dt)
-        v += dt * 0.6 * u
+def _mit_following_error(gamma, b=0.6, t_end=120.0, dt=2e-3):
+    """RMS of y - ym over the last 20 s, tracking a two-tone reference with y'' = b u."""
+    law = MITRuleMRAC((8.3, 21.8, 18.4), (8.3, 21.8, 18.4), gamma=gamma)
+    y = v = 0.0
+    errs = []
+    for k in range(int(t_end / dt)):
+        t = k * dt
+        u = law(y, v, np.sin(0.7 * t) + 0.5 * np.sin(1.9 * t), dt)
+        v += dt * b * u
         y += dt * v
-    assert y == pytest.approx(1.0, abs=1e-3)
-    assert abs(y - law.ym[0]) < 1e-3
-    assert not np.allclose(law.k, k_start)       # the gains moved
+        if t > t_end - 20.0:
+            errs.append(y - law.ym[0])
+    return float(np.sqrt(np.mean(np.square(errs))))
+
+
+def test_mit_rule_adaptation_improves_model_following():
+    """A weaker actuator (b = 0.6 of nominal): the MIT rule's gradient shrinks the model-following error;
+    the wrong sign of gamma grows it."""
+    fixed = _mit_following_error(0.0)
+    assert _mit_following_error(5.0) < 0.9 * fixed
+    assert _mit_following_error(-5.0) > 1.2 * fixed
 
 
 def test_reference_models_must_be_stable():

@@ -65,3 +65,14 @@ def test_command_filter_tracks_with_its_derivatives():
     for _ in range(400):
         y, dy, ddy = f(1.0, 0.005)
     assert y == pytest.approx(1.0, abs=1e-6) and abs(dy) < 1e-4
+
+
+def test_command_filter_refuses_a_step_it_would_blow_up_at():
+    from afcs.laws.quadrotor import CommandFilter
+
+    f = CommandFilter(omega=40.0)
+    for _ in range(300):
+        y, _, _ = f(1.0, 0.02)          # w dt = 0.8: still stable
+    assert y == pytest.approx(1.0, abs=1e-6)
+    with pytest.raises(ValueError, match="step below"):
+        f(1.0, 0.025)                   # w dt = 1: diverges with zeta = 1

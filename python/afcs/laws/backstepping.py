@@ -7,9 +7,9 @@ For each tracked state x_i (north, east, down; roll, pitch, yaw), eqs
     x'' = x^d'' + (1 - k1^2) z + (k1 + k2) zbar
 
 makes ``V2 = z^2/2 + zbar^2/2`` decrease as ``-k1 z^2 - k2 zbar^2``. Eqs (56)
-and (57) print x^d' where the derivation (55) has x^d''; we feed the
+and (57) print x^d' (as does 55) where the derivation needs x^d''; we feed the
 reference acceleration forward. Each channel's error obeys
-``z'' + (k1 + k2) z' + (1 + k1 k2) z = 0``. The drag and gyroscopic terms and
+``z'' + (k1 + k2) z' + (1 + k1 k2) z = 0``. The drag and Coriolis terms and
 the virtual inputs u_x, u_y come from
 :class:`afcs.laws.quadrotor.QuadrotorTrackingLaw`.
 """

@@ -4,10 +4,11 @@ Model (6) is flat in (z, x, y, psi) (eqs 71-73): at constant height and
 heading the rotor thrusts along a planned horizontal path are, in our axes
 (rotor 1 back, 2 front, 3 left, 4 right; north x, east y)::
 
-    T_1,2 = m g / 4 +- J_x x''''(t) / (2 g L)
-    T_3,4 = m g / 4 +- J_y y''''(t) / (2 g L)
+    T_1,2 = m g / 4 +- J_pitch x''''(t) / (2 g L)
+    T_3,4 = m g / 4 +- J_roll y''''(t) / (2 g L)
 
-(eq. 81 with T = K u). Rest-to-rest paths are the 9th-degree polynomial of
+(eq. 81 with T = K u; the chapter's J_x is the inertia "along y", the
+pitch one: our iyy). Rest-to-rest paths are the 9th-degree polynomial of
 eq. (79); a re-planned path starts from the position and the first four
 derivatives at the re-planning time (section 3.6.4).
 
@@ -191,8 +192,8 @@ class FlatPlan:
     def thrust_deviations(self, t):
         """Planned thrusts of rotors 1-4 above their hover share, N, at time(s) `t` (eq. 81)."""
         v = self.vehicle
-        kx = v.ixx / (2.0 * v.gravity * v.arm)
-        ky = v.iyy / (2.0 * v.gravity * v.arm)
+        kx = v.iyy / (2.0 * v.gravity * v.arm)       # north: pitch, about body y
+        ky = v.ixx / (2.0 * v.gravity * v.arm)       # east: roll, about body x
         sx, sy = self.north(t, 4)[4], self.east(t, 4)[4]
         return np.array([kx * sx, -kx * sx, ky * sy, -ky * sy])
 
@@ -229,7 +230,7 @@ def minimal_time(vehicle, north, east, margins):
     _, snap = snap_extrema()
     v = vehicle
     t = 0.0
-    for i, (d, j) in enumerate(((north, v.ixx), (-north, v.ixx), (east, v.iyy), (-east, v.iyy))):
+    for i, (d, j) in enumerate(((north, v.iyy), (-north, v.iyy), (east, v.ixx), (-east, v.ixx))):
         for value in snap:
             # rotor i's deviation at this extremum is j d value / (2 g L t_f^4); only rises bind
             rise = j * d * value / (2.0 * v.gravity * v.arm)
@@ -282,6 +283,12 @@ def replan(vehicle, plan, t_rep, margins, guess=None, nu=4.0, tol=1e-4, max_iter
     Returns
     -------
     ReplanResult
+
+    Raises
+    ------
+    ValueError
+        When no re-plan can respect the margins, or the iteration does not
+        converge in `max_iter` steps.
     """
     n0, e0 = plan.north(t_rep, 4), plan.east(t_rep, 4)
     # the path starts with the old snap, so the thrusts at t_rep are fixed whatever the duration
@@ -292,18 +299,18 @@ def replan(vehicle, plan, t_rep, margins, guess=None, nu=4.0, tol=1e-4, max_iter
                          "there, and a new path keeps the snap it starts with")
     T = guess if guess is not None else max(plan.t_end - t_rep, 0.5)
     history = []
-    E = float("inf")
     for it in range(1, max_iter + 1):
         new = FlatPlan(vehicle, Polynomial9(n0, plan.north.target, T, t_rep),
                        Polynomial9(e0, plan.east.target, T, t_rep), plan.down)
         E = float((new.peak_use(margins, step=sample) - 1.0).max())
         history.append((T, E))
         if abs(E) < tol:
-            break
+            return ReplanResult(new, T, it, E, history)
         T = T + T * E / nu
         if T <= 0:
             raise ValueError("re-planning diverged: try a larger nu")
-    return ReplanResult(new, T, it, E, history)
+    raise ValueError(f"re-planning did not converge in {max_iter} iterations (last duration {history[-1][0]:.3f} s, "
+                     f"excess {history[-1][1]:+.2e}): try another nu")
 
 
 __all__ = ["FlatPlan", "PlanVehicle", "Polynomial9", "REST_TO_REST", "ReplanResult", "ThrustMargins",

@@ -7,10 +7,11 @@ eq. (65) is the vector of the rotors' effectiveness parameters
 (``failures/rotor[i]/effectiveness``): thrust_i = alpha_i K u_i at steady
 state, so ``f(x, alpha u)`` of eq. (67) is the model with those parameters.
 
-* :class:`NonlinearMPC` solves Problem 1 (eqs 59-64, alpha = 1) or, given
-  an estimator, Problem 2 (eqs 66-70) with its alpha, every sample by
+* :class:`NonlinearMPC` solves Problem 1 (eqs 59-63, alpha = 1) or, given
+  an estimator, Problem 2 (eqs 66-69) with its alpha, every sample by
   multiple shooting and IPOPT, warm-started, and applies the first input
-  (Algorithm 1).
+  (Algorithm 1). The terminal region (64)/(70) is not imposed as a
+  constraint: the terminal cost stands for it.
 * :class:`MovingHorizonEstimator` is the FDD module: over a window of past
   samples it fits the window's initial state and alpha to the measured
   states under the inputs that were applied, with an arrival cost on both.
@@ -333,16 +334,19 @@ class MovingHorizonEstimator:
     model : afcs.model.Model
     dt : float
         Sample time, s (the law's).
+    frame : LocalFrame
+        The local origin the measured positions are from (its latitude sets
+        the gravity the model flies in).
     settings : MHESettings, optional
     substeps : int
         RK4 steps per sample.
     """
 
-    def __init__(self, model, dt, settings=None, substeps=1):
+    def __init__(self, model, dt, frame, settings=None, substeps=1):
         self.model, self.dt = model, float(dt)
         self.settings = s = settings or MHESettings()
         nx = len(model.states)
-        Fl = local_dynamics(discrete_dynamics(model, dt, substeps), model, LocalFrame(0.7, 0.0))
+        Fl = local_dynamics(discrete_dynamics(model, dt, substeps), model, frame)
         m = s.window
         z = ca.SX.sym("z", nx + 4)
         xs, alpha = z[:nx], z[nx:]

@@ -240,7 +240,7 @@ class MRACSettings:
     sigma: float = 0.02
     lam: float = 5.0
     f_limit: float = 8.0
-    mit_am: tuple = (8.3, 22.6, 18.4)        # (p + 2)(p^2 + 6.3 p + 9.2)
+    mit_am: tuple = (8.3, 21.8, 18.4)        # (p + 2)(p^2 + 6.3 p + 9.2)
     mit_gamma: float = 0.5
 
 
@@ -297,7 +297,8 @@ class QuadrotorMRAC(Law):
         self.height.reset([-m["z"], -m["vd"]])
         self.north.reset([fwd[0], fwd[1], m["theta"], m["q"]])
         self.east.reset([right[0], right[1], m["phi"], m["p"]])
-        self.yaw.reset([0.0, m["r"]])
+        d_psi = m["psi"] - self._psi_ref
+        self.yaw.reset([math.atan2(math.sin(d_psi), math.cos(d_psi)), m["r"]])
         if self.mit is not None:
             self.mit.reset(-m["z"])
 

@@ -232,6 +232,10 @@ class CommandFilter:
         Damping ratio.
     """
 
+    #: Largest omega * dt the semi-implicit step below stays stable at (zeta = 1:
+    #: about 0.83; we keep a margin).
+    MAX_OMEGA_DT = 0.8
+
     def __init__(self, omega=40.0, zeta=1.0):
         self.omega, self.zeta = float(omega), float(zeta)
         self.reset(0.0)
@@ -242,8 +246,11 @@ class CommandFilter:
     def __call__(self, x, dt):
         """Advance by `dt` s toward `x`; returns ``(y, y', y'')``."""
         w, z = self.omega, self.zeta
+        if w * dt > self.MAX_OMEGA_DT:
+            raise ValueError(f"command filter at {w:g} rad/s needs a step below "
+                             f"{self.MAX_OMEGA_DT / w:.4f} s, got {dt:g} s")
         self.ddy = w * w * (x - self.y) - 2.0 * z * w * self.dy
-        # semi-implicit Euler: stable for w dt < 2
+        # semi-implicit Euler (the rate first)
         self.dy += dt * self.ddy
         self.y += dt * self.dy
         return self.y, self.dy, self.ddy
@@ -266,7 +273,8 @@ class QuadrotorTrackingLaw(Law):
     class supplies what both sliding-mode (eq. 43) and backstepping (eq. 57)
     share: the virtual inputs u_x, u_y solved for the roll and pitch to
     command (:func:`thrust_and_attitude`), those commands' rates through a
-    :class:`CommandFilter`, the drag and gyroscopic terms of eq. (43), the
+    :class:`CommandFilter`, the drag and Coriolis terms of eq. (43) (not the rotor
+    gyroscopic J_T term: our model has no rotor inertia), the
     thrust divided by cos(phi) cos(theta), and the mixing to PWMs.
 
     Parameters
@@ -296,6 +304,9 @@ class QuadrotorTrackingLaw(Law):
                  filter_omega=40.0, motor_bandwidth=None):
         self.geometry, self.reference = geometry, reference
         self.rate_hz, self.dt = float(rate_hz), 1.0 / float(rate_hz)
+        if filter_omega * self.dt > CommandFilter.MAX_OMEGA_DT:
+            raise ValueError(f"a {filter_omega:g} rad/s command filter needs a law rate of at least "
+                             f"{filter_omega / CommandFilter.MAX_OMEGA_DT:g} Hz, not {rate_hz:g}")
         self.max_tilt, self.heading = max_tilt, heading
         self._filters = [CommandFilter(filter_omega) for _ in range(3)]
         self._psi_ref = heading if heading is not None else 0.0

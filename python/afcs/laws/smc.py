@@ -13,7 +13,7 @@ so that ``s' = -l s - m sat(s / delta)`` (eq. 44). Eq. (46) prints the
 boundary layer as ``sat(s)`` clipped at +-delta, which shrinks the constant
 reaching gain m by the factor delta; we use the usual normalised form
 ``sat(s / delta)``, equal to sign(s) outside the layer, so m keeps its
-meaning. The drag and gyroscopic terms and the virtual inputs u_x, u_y are
+meaning. The drag and Coriolis terms and the virtual inputs u_x, u_y are
 handled by :class:`afcs.laws.quadrotor.QuadrotorTrackingLaw`.
 """
 

@@ -19,6 +19,12 @@ from .base import Parameter, Scenario, ScenarioResult
 from .qballx4 import LAB_LAT, LAB_LON, qballx4_geometry, square_reference
 
 
+#: The rates every Qball-X4 experiment takes: the law's (the chapter's laws ran at
+#: 200 Hz on board) and JSBSim's.
+RATES = (Parameter("law_rate", 200.0, "rate of the law (book: 200 Hz on board)", "Hz", 50.0, 400.0),
+         Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0))
+
+
 def _fly(law_factory, reference_factory, params, faults, progress=None, duration_extra=4.0):
     """Take off from the lab floor and fly one case.
 
@@ -88,8 +94,7 @@ class GSPIDThrustLossScenario(Scenario):
         Parameter("side", 1.0, "side of the square", "m", 0.2, 5.0),
         Parameter("height", 1.0, "hover height", "m", 0.5, 5.0),
         Parameter("leg_time", 4.0, "time to fly one side", "s", 1.0, 30.0),
-        Parameter("law_rate", 200.0, "rate of the law (book: 200 Hz on board)", "Hz", 50.0, 400.0),
-        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+        *RATES,
     )
 
     def simulate(self, params, progress=None):
@@ -179,8 +184,7 @@ class MRACThrustLossScenario(Scenario):
         Parameter("fault_time", 40.0, "time of the fault", "s", 6.0, 100.0),
         Parameter("after", 20.0, "flight after the fault", "s", 5.0, 100.0),
         Parameter("height", 1.0, "hover height", "m", 0.5, 5.0),
-        Parameter("law_rate", 200.0, "rate of the laws", "Hz", 50.0, 400.0),
-        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+        *RATES,
     )
 
     def simulate(self, params, progress=None):
@@ -260,8 +264,7 @@ class SMCSquareScenario(Scenario):
         Parameter("side", 1.5, "side of the square", "m", 0.2, 5.0),
         Parameter("height", 1.0, "hover height", "m", 0.5, 5.0),
         Parameter("leg_time", 4.0, "time to fly one side", "s", 1.0, 30.0),
-        Parameter("law_rate", 200.0, "rate of the law", "Hz", 50.0, 400.0),
-        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+        *RATES,
     )
     #: "very small deviation in z": our reading, 5 cm on a 1 m hover
     Z_DEVIATION_LIMIT = 0.05
@@ -334,8 +337,7 @@ class BSCCircleScenario(Scenario):
         Parameter("low_k2", 3.0, "", "", 0.1, 100.0),
         Parameter("high_k1", 5.0, "the high gain pair", "", 0.1, 50.0),
         Parameter("high_k2", 30.0, "", "", 0.1, 100.0),
-        Parameter("law_rate", 200.0, "rate of the law", "Hz", 50.0, 400.0),
-        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+        *RATES,
     )
 
     def simulate(self, params, progress=None):

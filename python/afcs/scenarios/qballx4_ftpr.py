@@ -8,6 +8,7 @@ from ..assess import Criterion, evaluate
 from ..errors import ParameterError
 from ..sim import Event
 from .base import Parameter, Scenario, ScenarioResult
+from .qballx4_ftc import RATES
 
 
 class SwitchedReference:
@@ -44,7 +45,7 @@ class FTPRScenario(Scenario):
                   "0 takes the local gravity the simulation flies in", "m/s^2", 0.0, 10.0),
         Parameter("nu", 4.0, "the constant of the re-planning iteration (section 3.6.4)", "", 0.5, 100.0),
         Parameter("after", 5.0, "flight after the re-planned mission ends", "s", 0.5, 30.0),
-        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+        RATES[1],
     )
     #: Reached: within this distance of the target at the end (ours).
     REACH_M = 0.1

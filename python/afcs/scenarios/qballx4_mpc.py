@@ -8,6 +8,7 @@ from ..assess import Criterion, evaluate
 from ..errors import ParameterError
 from ..sim import Event, Simulation
 from .base import Parameter, Scenario, ScenarioResult
+from .qballx4_ftc import RATES
 from .qballx4 import LAB_LAT, LAB_LON, qballx4_geometry
 
 #: The chapter's fault: alpha = (0.9, 0.7, 0.8, 1.0) at 5 s.
@@ -39,7 +40,7 @@ class MPCFaultScenario(Scenario):
         Parameter("east", 3.0, "y^d", "m", -10.0, 10.0),
         Parameter("height", 4.0, "hover height, z^d", "m", 1.0, 10.0),
         Parameter("duration", 20.0, "length of each run", "s", 8.0, 60.0),
-        Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0),
+        RATES[1],
     )
     #: Reached: within this distance of the set point at the end (ours).
     REACH_M = 0.1
@@ -62,9 +63,10 @@ class MPCFaultScenario(Scenario):
             sim = Simulation("QballX4", dt=1.0 / params["sim_rate"])
             sim.set_initial(lat=LAB_LAT, lon=LAB_LON)          # on the floor, as in the chapter
             geo = qballx4_geometry(sim, params["height"])
-            law = NonlinearMPC(model, geo, (*target, sim.get("psi")), LocalFrame(LAB_LAT, LAB_LON))
+            frame = LocalFrame(LAB_LAT, LAB_LON)
+            law = NonlinearMPC(model, geo, (*target, sim.get("psi")), frame)
             if estimate:
-                law.estimator = MovingHorizonEstimator(model, law.dt)
+                law.estimator = MovingHorizonEstimator(model, law.dt, frame)
             sim.add_law(law)
             if faulty:
                 sim.add_event(Event(tf, {f"failures/rotor[{i}]/effectiveness": a for i, a in enumerate(alpha, 1)},
