@@ -100,10 +100,22 @@ def cmd_run(args):
     scenario = get_scenario(args.scenario)
     values = _parse_params(scenario, args.param)
     progress = _Progress(enabled=not args.no_progress)
+    import contextlib
+
+    stream = contextlib.nullcontext([])
+    if args.fg:
+        from .stream import parse_address, streaming
+
+        host, port = parse_address(args.fg)
+        stream = streaming(host, port, args.fg_version, args.fg_rate, args.realtime)
     try:
-        result = scenario.run(progress=progress, **values)
+        with stream as streams:
+            result = scenario.run(progress=progress, **values)
     finally:
         progress.close()
+    if args.fg:
+        print(f"streamed {sum(s.sent for s in streams)} FGNetFDM v{args.fg_version} packets to {args.fg} "
+              f"({sum(s.errors for s in streams)} not delivered)", file=sys.stderr)
     out = Path(args.out) if args.out else Path("out") / scenario.name
     _write_result(scenario, result, out)
     if args.json:
@@ -384,6 +396,10 @@ def build_parser():
     s.add_argument("--json", action="store_true", help="print metrics and verdicts as JSON")
     s.add_argument("--strict", action="store_true", help="exit 1 when a criterion fails")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
+    s.add_argument("--fg", metavar="HOST:PORT", help="stream every run to FlightGear (FGNetFDM over UDP)")
+    s.add_argument("--fg-rate", type=float, default=60.0, metavar="HZ", help="packets per simulated second (60)")
+    s.add_argument("--fg-version", type=int, default=24, choices=(24, 25), help="FGNetFDM version (24)")
+    s.add_argument("--realtime", action="store_true", help="pace the runs to the wall clock (with --fg)")
     s.set_defaults(func=cmd_run)
     s = sub.add_parser("bench", help="steps/s of raw JSBSim and of a closed-loop Simulation")
     s.add_argument("--json", action="store_true")

@@ -128,6 +128,12 @@ class Simulation:
         The model file is missing or does not load (the path is in the message).
     """
 
+    #: Callables ``f(simulation)`` run once when each Simulation starts its
+    #: first run: how a stream (afcs.stream.streaming) joins runs it did not
+    #: build, e.g. a scenario's.
+    observers = []
+
+
     def __init__(self, vehicle, dt=1.0 / 400.0, root=None):
         if not (dt > 0 and math.isfinite(dt)):
             raise AfcsError(f"dt must be a positive number of seconds, got {dt!r}")
@@ -425,6 +431,10 @@ class Simulation:
             raise AfcsError(f"duration must be a positive number of seconds, got {duration!r}")
         rec_div = self._divisor(record_hz, "recording")
         self.initialize()
+        if not getattr(self, "_observed", False):
+            self._observed = True
+            for observe in list(Simulation.observers):
+                observe(self)
         rec = self._recorder_columns()
         f = self.fdm
         run = f.run

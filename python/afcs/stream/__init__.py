@@ -1,0 +1,4 @@
+"""Streaming runs to FlightGear: FGNetFDM packets over UDP from any Simulation."""
+
+from .fgnet import FDMCodec  # noqa: F401
+from .flightgear import FlightGearStream, StreamError, parse_address, streaming  # noqa: F401

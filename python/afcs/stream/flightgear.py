@@ -1,0 +1,175 @@
+"""Send a Simulation's state to FlightGear as FGNetFDM packets over UDP.
+
+:class:`FlightGearStream` is an observer: a law that commands nothing. It
+reads the vehicle's properties through the Simulation like any law, fills
+the packet from a per-vehicle mapping (:mod:`afcs.stream.mapping`), and
+sends at its own rate in simulation time, optionally paced to the wall
+clock. The socket never blocks: with nobody listening the packets are lost
+and counted, and a refused destination is counted, not raised. A host that
+does not resolve is one clear error when the stream is made.
+
+FlightGear shows the aircraft with
+``fgfs --fdm=null --native-fdm=socket,in,60,,5550,udp`` (docs/streaming.md).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+import socket
+import time
+
+from ..errors import AfcsError
+from ..laws.base import Law
+from .fgnet import FDMCodec
+from .mapping import constants_for, fields_for
+
+
+class StreamError(AfcsError):
+    """A stream that cannot be set up (bad address, unknown version)."""
+
+
+def parse_address(text, default_host="127.0.0.1"):
+    """``"HOST:PORT"`` (or ``":PORT"``, ``"PORT"``) as ``(host, port)``.
+
+    Examples
+    --------
+    >>> parse_address("localhost:5550"), parse_address("5551")
+    (('localhost', 5550), ('127.0.0.1', 5551))
+    """
+    host, _, port = str(text).rpartition(":")
+    try:
+        p = int(port)
+    except ValueError:
+        raise StreamError(f"address {text!r}: HOST:PORT with a numeric port") from None
+    if not 0 < p < 65536:
+        raise StreamError(f"address {text!r}: port {p} outside 1-65535")
+    return (host or default_host), p
+
+
+class FlightGearStream(Law):
+    """FGNetFDM sender for one Simulation.
+
+    Parameters
+    ----------
+    host : str
+        Destination host name or address (resolved now).
+    port : int
+        UDP port FlightGear listens on.
+    version : {24, 25}
+        FGNetFDM version: 24 (FlightGear up to 2020.2 and JSBSim's own
+        output), 25 (later FlightGear).
+    rate_hz : float
+        Packets per second of simulation time.
+    realtime : bool
+        Pace the simulation to the wall clock (sleeping when it runs ahead).
+
+    Attributes
+    ----------
+    sent, errors : int
+        Packets handed to the socket, and send calls that failed (nobody
+        listening, buffer full); neither stops the run.
+    """
+
+    commands = ()
+
+    def __init__(self, host, port, version=24, rate_hz=60.0, realtime=False):
+        if not (rate_hz > 0 and math.isfinite(rate_hz)):
+            raise StreamError(f"stream rate {rate_hz!r} Hz: must be a positive number")
+        try:
+            self.codec = FDMCodec(int(version))
+        except ValueError as exc:
+            raise StreamError(str(exc)) from None
+        try:
+            info = socket.getaddrinfo(host, port, socket.AF_INET, socket.SOCK_DGRAM)
+        except (socket.gaierror, UnicodeError) as exc:
+            raise StreamError(f"FlightGear host {host!r} does not resolve: {exc}") from None
+        self.address = info[0][4]
+        self.send_rate = float(rate_hz)
+        self.realtime = bool(realtime)
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.sock.setblocking(False)
+        self.sent = self.errors = 0
+        self.measures = ()
+        self._fields = ()
+        self._const = {}
+        self.rate_hz = rate_hz
+
+    def attach(self, sim):
+        """Map the vehicle's properties and add the stream to `sim` as an observer."""
+        fields = fields_for(sim)
+        self._fields = fields
+        self._const = constants_for(sim)
+        self.measures = tuple(sorted({prop for _, parts in fields for prop, _ in parts}))
+        # run often enough to hit the send times within a step or two, on a divisor of the JSBSim rate
+        steps = max(1, int((1.0 / sim.dt) // (2.0 * self.send_rate)))
+        self.rate_hz = 1.0 / (steps * sim.dt)
+        sim.add_law(self)
+        return self
+
+    def reset(self, t0, measurements):
+        self._next = t0
+        self._t0 = t0
+        self._wall0 = time.perf_counter()
+
+    def close(self):
+        """Close the socket."""
+        with contextlib.suppress(OSError):
+            self.sock.close()
+
+    def packet(self, m):
+        """The packet for measurements `m` (property path -> raw value)."""
+        values = dict(self._const)
+        for name, parts in self._fields:
+            vals = [m[prop] * scale for prop, scale in parts]
+            values[name] = vals[0] if len(vals) == 1 and name not in _ARRAYS else vals
+        values["cur_time"] = int(time.time())
+        return self.codec.encode(values)
+
+    def step(self, t, m):
+        if t + 1e-9 >= self._next:
+            try:
+                self.sock.sendto(self.packet(m), self.address)
+                self.sent += 1
+            except OSError:
+                self.errors += 1
+            period = 1.0 / self.send_rate
+            self._next += period
+            if self._next < t:          # fell behind (a pause): no burst to catch up
+                self._next = t + period
+        if self.realtime:
+            ahead = (t - self._t0) - (time.perf_counter() - self._wall0)
+            if ahead > 0:
+                time.sleep(ahead)
+        return {}
+
+
+_ARRAYS = {"eng_state", "rpm", "fuel_flow_gph", "fuel_px_psi", "egt_degf", "cht_degf", "mp_osi", "tit",
+           "oil_temp_degf", "oil_px_psi", "fuel_quantity", "wow", "gear_pos", "gear_steer", "gear_compression"}
+
+
+@contextlib.contextmanager
+def streaming(host, port, version=24, rate_hz=60.0, realtime=False):
+    """Within the block, every Simulation that runs streams to ``host:port``.
+
+    The address is resolved on entry (one clear error if it does not resolve).
+    Yields the list of streams made, one per simulation run.
+    """
+    from ..sim.simulation import Simulation
+
+    FlightGearStream(host, port, version, rate_hz, realtime).close()      # checks the address now
+    made = []
+
+    def observe(sim):
+        made.append(FlightGearStream(host, port, version, rate_hz, realtime).attach(sim))
+
+    Simulation.observers.append(observe)
+    try:
+        yield made
+    finally:
+        Simulation.observers.remove(observe)
+        for s in made:
+            s.close()
+
+
+__all__ = ["FlightGearStream", "StreamError", "parse_address", "streaming"]

@@ -1,0 +1,214 @@
+"""FlightGear streaming: FGNetFDM packets decoded by an independent decoder (flightgear-python)."""
+
+import math
+import shutil
+import socket
+import subprocess
+import sys
+import threading
+import time
+from pathlib import Path
+
+import pytest
+from flightgear_python.fdm_v24 import fdm_struct as fg24
+from flightgear_python.fdm_v25 import fdm_struct as fg25
+
+from afcs.laws.base import Law
+from afcs.scenarios.qballx4 import hover_simulation
+from afcs.stream import FDMCodec, FlightGearStream, StreamError, parse_address, streaming
+
+
+class _Receiver:
+    """A UDP receiver draining its socket in a thread, so that no packet is lost to a full buffer
+    while a simulation streams faster than real time."""
+
+    def __init__(self):
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        # room for a whole run's packets: the simulation holds the GIL while it streams
+        for opt in (getattr(socket, "SO_RCVBUFFORCE", None), socket.SO_RCVBUF):
+            if opt is not None:
+                try:
+                    self.sock.setsockopt(socket.SOL_SOCKET, opt, 16 * 1024 * 1024)
+                    break
+                except OSError:
+                    continue
+        self.sock.bind(("127.0.0.1", 0))
+        self.sock.settimeout(0.05)
+        self.port = self.sock.getsockname()[1]
+        self.packets, self._stop = [], threading.Event()
+        self._thread = threading.Thread(target=self._loop, daemon=True)
+        self._thread.start()
+
+    def _loop(self):
+        while not self._stop.is_set():
+            try:
+                self.packets.append(self.sock.recv(4096))
+            except socket.timeout:
+                continue
+            except OSError:
+                return
+
+    def collect(self, quiet=0.2):
+        """Every packet received, once none has come for `quiet` s."""
+        n = -1
+        while n != len(self.packets):
+            n = len(self.packets)
+            time.sleep(quiet)
+        return list(self.packets)
+
+    def close(self):
+        self._stop.set()
+        self._thread.join()
+        self.sock.close()
+
+
+@pytest.fixture
+def rx():
+    r = _Receiver()
+    yield r
+    r.close()
+
+
+@pytest.mark.parametrize("version,size,ref", [(24, 408, fg24), (25, 552, fg25)])
+def test_codec_layout_matches_an_independent_decoder(version, size, ref):
+    c = FDMCodec(version)
+    values = {"lon_rad": -1.284, "lat_rad": 0.794, "alt_m": 123.5, "phi_rad": 0.1, "theta_rad": -0.2,
+              "psi_rad": 3.0, "vcas_kt": 140.0, "v_north_ft_s": 5.0, "a_z_pilot_ft_s2": -32.2,
+              "num_engines": 4, "rpm": [1000.0, 1100.0, 1200.0, 1300.0], "num_wheels": 3, "wow": [1, 0, 1],
+              "gear_compression": [0.1, 0.0, 0.2], "elevator": -0.5, "spoilers": 0.25, "warp": -3}
+    packet = c.encode(values)
+    assert len(packet) == c.size == size
+    d = ref.parse(packet)
+    assert d.version == version
+    assert d.lon_rad == values["lon_rad"] and d.lat_rad == values["lat_rad"] and d.alt_m == 123.5
+    assert d.phi_rad == pytest.approx(0.1) and d.psi_rad == pytest.approx(3.0)
+    assert list(d.rpm) == [1000.0, 1100.0, 1200.0, 1300.0] and list(d.wow) == [1, 0, 1]
+    assert d.elevator == -0.5 and d.spoilers == 0.25 and d.warp_s == -3
+    assert c.decode(packet)["gear_compression"] == pytest.approx([0.1, 0.0, 0.2])
+
+
+def test_codec_refuses_other_sizes_and_versions():
+    with pytest.raises(ValueError, match="24 or 25"):
+        FDMCodec(23)
+    with pytest.raises(ValueError, match="408 bytes"):
+        FDMCodec(24).decode(b"\0" * 100)
+    with pytest.raises(ValueError, match="version 25"):
+        FDMCodec(24).decode(FDMCodec(25).encode({})[:408])
+
+
+class _Truth(Law):
+    """Records the simulation's geodetic position and attitude at the stream's send times."""
+
+    measures = ("position/long-gc-rad", "position/lat-geod-rad", "position/h-sl-meters",
+                "attitude/phi-rad", "attitude/theta-rad", "attitude/psi-rad")
+
+    def __init__(self, rate_hz):
+        self.rate_hz = rate_hz
+        self.rows = []
+
+    def step(self, t, m):
+        self.rows.append((t, [m[k] for k in self.measures]))
+        return {}
+
+
+@pytest.mark.parametrize("version", [24, 25])
+def test_loopback_packets_carry_the_simulation_state(version, rx):
+    port = rx.port
+    sim, geo = hover_simulation(1.0)
+    truth = _Truth(50.0)
+    sim.add_law(truth)
+    stream = FlightGearStream("127.0.0.1", port, version=version, rate_hz=50.0).attach(sim)
+    sim.set("pwm1", 1.002 * geo.hover_pwm)         # a slow tumble, so attitude changes
+    assert sim.run(3.0).completed
+    packets = rx.collect()
+    ref = fg24 if version == 24 else fg25
+    assert len(packets) == stream.sent == len(truth.rows)
+    assert len(packets) == pytest.approx(3.0 * 50.0, rel=0.05)
+    for raw, (_, true) in zip(packets, truth.rows):
+        d = ref.parse(raw)
+        assert len(raw) == (408 if version == 24 else 552) and d.version == version
+        assert (d.lon_rad, d.lat_rad) == pytest.approx(true[:2], abs=1e-12)
+        assert d.alt_m == pytest.approx(true[2], abs=1e-9)
+        assert (d.phi_rad, d.theta_rad, d.psi_rad) == pytest.approx(true[3:], abs=1e-6)
+    assert abs(ref.parse(packets[-1]).theta_rad) > 0.01
+
+
+def test_rate_is_met_at_sim_rates_it_does_not_divide(rx):
+    sim, _ = hover_simulation(1.0, dt=1.0 / 300.0)
+    stream = FlightGearStream("127.0.0.1", rx.port, rate_hz=60.0).attach(sim)
+    sim.run(5.0)
+    assert len(rx.collect()) == stream.sent
+    assert stream.sent / 5.0 == pytest.approx(60.0, rel=0.05)
+
+
+def test_nobody_listening_costs_nothing_and_raises_nothing():
+    dead = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    dead.bind(("127.0.0.1", 0))
+    port = dead.getsockname()[1]
+    dead.close()                                 # a dead receiver: ICMP port unreachable on loopback
+    sim, _ = hover_simulation(1.0)
+    stream = FlightGearStream("127.0.0.1", port, rate_hz=60.0).attach(sim)
+    res = sim.run(3.0)
+    assert res.completed
+    assert stream.sent + stream.errors == pytest.approx(180, abs=2)
+
+
+def test_unresolvable_host_is_one_clear_error():
+    with pytest.raises(StreamError, match="does not resolve"):
+        FlightGearStream("no-such-host.invalid", 5550)
+    with pytest.raises(StreamError, match="numeric port"):
+        parse_address("localhost:fg")
+    with pytest.raises(StreamError, match="24 or 25"):
+        FlightGearStream("127.0.0.1", 5550, version=26)
+
+
+def test_realtime_paces_to_the_wall_clock(rx):
+    sim, _ = hover_simulation(1.0)
+    FlightGearStream("127.0.0.1", rx.port, rate_hz=30.0, realtime=True).attach(sim)
+    t = time.perf_counter()
+    sim.run(0.5)
+    assert time.perf_counter() - t >= 0.45
+
+
+def test_scenarios_stream_through_the_context(rx):
+    from afcs.scenarios import get_scenario
+
+    with streaming("127.0.0.1", rx.port, rate_hz=20.0) as made:
+        get_scenario("qballx4-square").run(leg_time=1.0)
+    assert len(made) == 1 and made[0].sent > 0
+    assert len(rx.collect()) == made[0].sent
+    from afcs.sim import Simulation
+    assert Simulation.observers == []
+
+
+def test_cli_streams_a_run(tmp_path, rx):
+    out = subprocess.run([sys.executable, "-m", "afcs.cli", "run", "qballx4-square", "-p", "leg_time=1",
+                          "--no-progress", "--out", str(tmp_path), "--fg", f"127.0.0.1:{rx.port}", "--fg-rate", "10"],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    packets = rx.collect()
+    assert packets and all(fg24.parse(p).version == 24 for p in packets)
+    assert f"streamed {len(packets)} FGNetFDM v24 packets" in out.stderr
+    bad = subprocess.run([sys.executable, "-m", "afcs.cli", "run", "qballx4-square", "--fg", "no-such-host.invalid:5550"],
+                         capture_output=True, text=True)
+    assert bad.returncode == 2 and "does not resolve" in bad.stderr and bad.stderr.count("\n") <= 2
+
+
+def test_the_shipped_output_directive_streams_a_plain_jsbsim_run(repo, tmp_path, rx):
+    """jsbsim --logdirectivefile=data_output/flightgear.xml sends v24 packets FlightGear can read."""
+    directive = (repo / "data_output" / "flightgear.xml").read_text()
+    port = rx.port
+    # the shipped file, with only its port moved to the receiver's
+    moved = tmp_path / "flightgear.xml"
+    moved.write_text(directive.replace('port="5550"', f'port="{port}"'))
+    assert 'port="5550"' in directive and 'type="FLIGHTGEAR"' in directive
+    jsbsim = shutil.which("jsbsim") or str(Path(sys.executable).with_name("jsbsim"))
+    run = subprocess.run([jsbsim, f"--root={repo}", "--script=scripts/QballX4_hover_fault.xml",
+                          f"--logdirectivefile={moved}", "--end=2"], cwd=repo, capture_output=True, text=True,
+                         timeout=120)
+    assert run.returncode == 0, run.stderr[-500:]
+    packets = rx.collect()
+    assert len(packets) >= 100                   # 60 a simulated second
+    d = fg24.parse(packets[-1])
+    assert d.version == 24 and len(packets[-1]) == 408
+    assert d.lat_rad == pytest.approx(math.radians(45.4972), abs=1e-3)
