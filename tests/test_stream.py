@@ -212,3 +212,108 @@ def test_the_shipped_output_directive_streams_a_plain_jsbsim_run(repo, tmp_path,
     d = fg24.parse(packets[-1])
     assert d.version == 24 and len(packets[-1]) == 408
     assert d.lat_rad == pytest.approx(math.radians(45.4972), abs=1e-3)
+
+
+def _sender(ip="127.0.0.1"):
+    s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    s.bind((ip, 0))
+    return s
+
+
+def test_ctrls_codec_matches_an_independent_decoder():
+    from flightgear_python.ctrls_v27 import ctrls_struct
+
+    from afcs.stream import decode_ctrls, encode_ctrls
+
+    p = encode_ctrls({"aileron": 0.3, "elevator": -0.4, "rudder": 0.1, "flaps": 0.5,
+                      "throttle": [0.9, 0.8, 0.7, 0.6], "gear_handle": 1, "speedup": 1})
+    d = ctrls_struct.parse(p)
+    assert len(p) == ctrls_struct.sizeof() == 744
+    assert (d.aileron, d.elevator, d.rudder, d.flaps) == (0.3, -0.4, 0.1, 0.5)
+    assert list(d.throttle) == [0.9, 0.8, 0.7, 0.6]
+    assert decode_ctrls(p)["throttle"] == [0.9, 0.8, 0.7, 0.6]
+
+
+def test_pilot_packets_move_the_controls_as_mapped():
+    """CH-47: stick forward (elevator +0.5) is 6.5 cm forward, collective from the first throttle."""
+    from afcs.stream import PilotInput, encode_ctrls
+
+    sim = __import__("afcs.sim", fromlist=["Simulation"]).Simulation("CH47")
+    sim.set_initial(h=300.0, u=25.0)
+    pilot = PilotInput("CH47", 0, fg_host="127.0.0.1").attach(sim)
+    tx = _sender()
+    bad = [b"\x00" * 10, encode_ctrls({})[:-4], b"\x00\x00\x00\x1a" + encode_ctrls({})[4:]]   # short, cut, v26
+    for p in bad:
+        tx.sendto(p, ("127.0.0.1", pilot.port))
+    tx.sendto(encode_ctrls({"elevator": 0.5, "aileron": -0.25, "rudder": 1.0, "throttle": [0.6]}),
+              ("127.0.0.1", pilot.port))
+    time.sleep(0.05)
+    sim.run(0.1)
+    assert sim.get("longitudinal") == pytest.approx(-0.065)
+    assert sim.get("lateral") == pytest.approx(-0.0325)
+    assert sim.get("pedal") == pytest.approx(0.08)
+    assert sim.get("collective") == pytest.approx(0.6 * 0.218)
+    assert (pilot.accepted, pilot.rejected, pilot.foreign) == (1, 3, 0)
+    pilot.close()
+
+
+def test_pilot_ignores_packets_from_other_hosts():
+    from afcs.stream import PilotInput, encode_ctrls
+
+    sim, geo = hover_simulation(1.0)
+    pilot = PilotInput("QballX4", 0, fg_host="127.0.0.1").attach(sim)
+    tx = _sender("127.0.0.2")                    # another host (loopback alias)
+    tx.sendto(encode_ctrls({"throttle": [1.0]}), ("127.0.0.1", pilot.port))
+    time.sleep(0.05)
+    res = sim.run(0.2)
+    assert pilot.foreign == 1 and pilot.accepted == 0
+    assert sim.get("ap/qballx4/altitude-setpoint-m") == 0.0      # untouched
+    assert res.completed
+    pilot.close()
+
+
+def test_pilot_refuses_a_vehicle_it_cannot_map():
+    from afcs.stream import PilotInput
+
+    with pytest.raises(StreamError, match="no pilot mapping"):
+        PilotInput("Container", 0)
+
+
+def test_fly_needs_a_reachable_flightgear():
+    bad = subprocess.run([sys.executable, "-m", "afcs.cli", "fly", "qballx4-square", "--fg", "no-such-host.invalid:5550",
+                          "--ctrls", "0"], capture_output=True, text=True)
+    assert bad.returncode == 2 and "does not resolve" in bad.stderr
+
+
+def test_a_coupled_run_streams_both_bodies_on_two_ports():
+    """The Chinook on PORT, its container on PORT + 1, each packet where its body is."""
+    from afcs.model.slings import suspension
+    from afcs.sim import Simulation
+    from afcs.sim.coupled import CoupledSimulation
+
+    a, b = _Receiver(), _Receiver()
+    try:
+        if b.port != a.port + 1:                 # need two neighbouring ports
+            b.close()
+            b = _Receiver.__new__(_Receiver)
+            b.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            b.sock.bind(("127.0.0.1", a.port + 1))
+            b.sock.settimeout(0.05)
+            b.port, b.packets, b._stop = a.port + 1, [], threading.Event()
+            b._thread = threading.Thread(target=b._loop, daemon=True)
+            b._thread.start()
+        heli = Simulation("CH47", dt=1.0 / 400.0)
+        heli.set("propulsion/ch47/solidity", 0.0)
+        heli.set_initial(lat=0.9, lon=0.08, h=40000.0)
+        box = Simulation("Container", dt=1.0 / 400.0)
+        box.set_initial(lat=0.9, lon=0.08, h=40000.0 - 5.0)
+        pair = CoupledSimulation(heli, box, suspension(2))
+        with streaming("127.0.0.1", a.port, rate_hz=20.0) as made:
+            pair.run(1.0)
+        assert len(made) == 2 and all(s.sent == 21 for s in made)
+        top, bottom = fg24.parse(a.collect()[-1]), fg24.parse(b.collect()[-1])
+        assert top.alt_m - bottom.alt_m == pytest.approx(5.0, abs=0.05)
+        assert len(a.packets) == len(b.packets) == 21
+    finally:
+        a.close()
+        b.close()

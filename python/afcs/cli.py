@@ -125,6 +125,36 @@ def cmd_run(args):
     return 1 if args.strict and not result.passed else 0
 
 
+def cmd_fly(args):
+    """A scenario flown from FlightGear: streamed out in real time, the pilot's controls in."""
+    from .scenarios import get_scenario
+    from .sim.simulation import Simulation
+    from .stream import PilotInput, parse_address, streaming
+
+    scenario = get_scenario(args.scenario)
+    values = _parse_params(scenario, args.param)
+    host, port = parse_address(args.fg)
+    pilot = PilotInput(scenario.vehicle, args.ctrls, fg_host=host, listen=args.listen)
+
+    def take_controls(sim):
+        if sim.vehicle.name == scenario.vehicle:
+            pilot.attach(sim)
+
+    Simulation.observers.append(take_controls)
+    try:
+        with streaming(host, port, args.fg_version, args.fg_rate, realtime=True):
+            result = scenario.run(**values)
+    finally:
+        Simulation.observers.remove(take_controls)
+        pilot.close()
+    print(f"controls: {pilot.accepted} packets used, {pilot.rejected} malformed or of another version, "
+          f"{pilot.foreign} from other hosts", file=sys.stderr)
+    out = Path(args.out) if args.out else Path("out") / f"fly-{scenario.name}"
+    _write_result(scenario, result, out)
+    _print_verdicts(result, out)
+    return 0
+
+
 def _write_result(scenario, result, out):
     out.mkdir(parents=True, exist_ok=True)
     result.timeseries.to_csv(out / "timeseries.csv", index=False)
@@ -401,6 +431,17 @@ def build_parser():
     s.add_argument("--fg-version", type=int, default=24, choices=(24, 25), help="FGNetFDM version (24)")
     s.add_argument("--realtime", action="store_true", help="pace the runs to the wall clock (with --fg)")
     s.set_defaults(func=cmd_run)
+    s = sub.add_parser("fly", help="fly a scenario from FlightGear (pilot in the loop)")
+    s.add_argument("scenario")
+    s.add_argument("-p", "--param", action="append", metavar="NAME=VALUE", help="scenario parameter")
+    s.add_argument("--fg", metavar="HOST:PORT", required=True, help="FlightGear's native-fdm input")
+    s.add_argument("--ctrls", type=int, required=True, metavar="PORT",
+                   help="port FlightGear sends its native-ctrls to")
+    s.add_argument("--listen", default="127.0.0.1", metavar="ADDR", help="address to listen on (127.0.0.1)")
+    s.add_argument("--fg-rate", type=float, default=60.0, metavar="HZ")
+    s.add_argument("--fg-version", type=int, default=24, choices=(24, 25))
+    s.add_argument("--out", metavar="DIR")
+    s.set_defaults(func=cmd_fly)
     s = sub.add_parser("bench", help="steps/s of raw JSBSim and of a closed-loop Simulation")
     s.add_argument("--json", action="store_true")
     s.add_argument("--duration", type=float, default=30.0, help="simulated seconds per run")

@@ -236,6 +236,14 @@ class CoupledSimulation:
         self._laws.append((law, div, meas, cmds))
         return law
 
+    def add_observer(self, body, law):
+        """A law that commands nothing (a stream) on one body, ``"heli"`` or ``"load"``."""
+        sim = {"heli": self.heli, "load": self.load}[body]
+        div = sim._divisor(law.rate_hz, f"observer {type(law).__name__}")
+        meas = [sim._bind(n) for n in law.measures]
+        self._laws.append((law, div, meas, []))
+        return law
+
     def release(self, hook):
         """Open a hook: every sling on it goes slack (e.g. ``"hook1"``, the front hook)."""
         found = False
@@ -267,6 +275,12 @@ class CoupledSimulation:
         rows, reason = [], "completed"
         t0 = self.t
         if not self._started:
+            from .simulation import Simulation
+
+            for observe in list(Simulation.observers):
+                coupled = getattr(observe, "coupled", None)
+                if coupled is not None:
+                    coupled(self)
             self._started = True
             for law, _, meas, _ in self._laws:
                 law.reset(t0, {b.name: b.read() for b in meas})

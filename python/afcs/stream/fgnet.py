@@ -91,19 +91,22 @@ class FDMCodec:
         self._defaults = []
         for name, typ, n in self.fields:
             zero = 0 if typ in "Ii" else 0.0
-            self._defaults.append((name, n, zero))
+            self._defaults.append((name, n, zero, typ in "Ii"))
 
     def encode(self, values):
         """A packet from a dict of field values (missing fields are zero; arrays as sequences)."""
         flat = []
-        for name, n, zero in self._defaults:
+        for name, n, zero, integer in self._defaults:
             v = values.get(name)
             if name == "version":
                 v = self.version
             if n == 1:
-                flat.append(zero if v is None else v)
+                v = zero if v is None else v
+                flat.append(int(round(v)) if integer else v)
             else:
                 v = [] if v is None else list(v)[:n]
+                if integer:
+                    v = [int(round(x)) for x in v]
                 flat.extend(v + [zero] * (n - len(v)))
         return self._struct.pack(*flat)
 

@@ -97,6 +97,11 @@ class FlightGearStream(Law):
 
     def attach(self, sim):
         """Map the vehicle's properties and add the stream to `sim` as an observer."""
+        sim.add_law(self.prepare(sim))
+        return self
+
+    def prepare(self, sim):
+        """Map the properties of `sim`'s vehicle and pick the stream's step rate (no law added)."""
         fields = fields_for(sim)
         self._fields = fields
         self._const = constants_for(sim)
@@ -104,7 +109,6 @@ class FlightGearStream(Law):
         # run often enough to hit the send times within a step or two, on a divisor of the JSBSim rate
         steps = max(1, int((1.0 / sim.dt) // (2.0 * self.send_rate)))
         self.rate_hz = 1.0 / (steps * sim.dt)
-        sim.add_law(self)
         return self
 
     def reset(self, t0, measurements):
@@ -152,8 +156,10 @@ _ARRAYS = {"eng_state", "rpm", "fuel_flow_gph", "fuel_px_psi", "egt_degf", "cht_
 def streaming(host, port, version=24, rate_hz=60.0, realtime=False):
     """Within the block, every Simulation that runs streams to ``host:port``.
 
-    The address is resolved on entry (one clear error if it does not resolve).
-    Yields the list of streams made, one per simulation run.
+    A coupled run (:class:`afcs.sim.coupled.CoupledSimulation`) streams its
+    helicopter to `port` and its load to ``port + 1``. The address is resolved
+    on entry (one clear error if it does not resolve). Yields the list of
+    streams made, one per body run.
     """
     from ..sim.simulation import Simulation
 
@@ -163,6 +169,13 @@ def streaming(host, port, version=24, rate_hz=60.0, realtime=False):
     def observe(sim):
         made.append(FlightGearStream(host, port, version, rate_hz, realtime).attach(sim))
 
+    def coupled(pair):
+        # two bodies, two ports: the helicopter on `port`, its load on `port + 1`
+        for body, sim, p in (("heli", pair.heli, port), ("load", pair.load, port + 1)):
+            s = FlightGearStream(host, p, version, rate_hz, realtime and body == "heli").prepare(sim)
+            made.append(pair.add_observer(body, s))
+
+    observe.coupled = coupled
     Simulation.observers.append(observe)
     try:
         yield made

@@ -1,0 +1,135 @@
+"""A pilot in the loop: FlightGear's FGNetCtrls packets moved onto a vehicle's pilot inputs.
+
+:class:`PilotInput` is a law that listens on a UDP port (127.0.0.1 unless the
+user names another address) and takes packets only from the configured
+FlightGear host. Each step it reads what has arrived, keeps the newest valid
+packet and writes the mapped inputs; malformed packets, other versions and
+other senders are counted and ignored. Added after a scenario's own laws, it
+overrides them on the channels it maps (the laws run in order, the last
+write stands), so a person flies the scenario, failures included.
+
+FlightGear sends with ``--native-ctrls=socket,out,30,HOST,PORT,udp``.
+"""
+
+from __future__ import annotations
+
+import math
+import socket
+
+from ..laws.base import Law
+from .ctrls import decode_ctrls
+from .flightgear import StreamError
+
+#: vehicle -> [(signal or property it writes, ctrls field, array index or None, scale, offset)].
+#: FlightGear's conventions: aileron +1 right, elevator +1 pushed forward (nose down),
+#: rudder +1 right, throttles and flaps 0..1.
+PILOT_MAPS = {
+    "B747RECOVER": [("elevator_cmd", "elevator", None, 1.0, 0.0), ("aileron_cmd", "aileron", None, 1.0, 0.0),
+                    ("rudder_cmd", "rudder", None, 1.0, 0.0),
+                    *[(f"throttle{n}", "throttle", n - 1, 1.0, 0.0) for n in range(1, 5)],
+                    ("flap_cmd", "flaps", None, math.radians(30.0), 0.0)],
+    # stick travel of systems/CH47-controls.xml: longitudinal and lateral +-13 cm (aft positive),
+    # pedals +-8 cm, collective 0-21.8 cm on the first throttle lever
+    "CH47": [("longitudinal", "elevator", None, -0.13, 0.0), ("lateral", "aileron", None, 0.13, 0.0),
+             ("pedal", "rudder", None, 0.08, 0.0), ("collective", "throttle", 0, 0.218, 0.0)],
+    # through the on-board stabiliser: stick to attitude set points (+-0.3 rad, nose-up positive),
+    # the throttle lever to a height of 0-5 m
+    "QballX4": [("ap/qballx4/engage", None, None, 0.0, 1.0),
+                ("ap/qballx4/phi-setpoint-rad", "aileron", None, 0.3, 0.0),
+                ("ap/qballx4/theta-setpoint-rad", "elevator", None, -0.3, 0.0),
+                ("ap/qballx4/altitude-setpoint-m", "throttle", 0, 5.0, 0.0)],
+}
+
+
+class PilotInput(Law):
+    """Controls from FlightGear onto a vehicle.
+
+    Parameters
+    ----------
+    vehicle : str
+        Which :data:`PILOT_MAPS` entry to use.
+    port : int
+        UDP port to listen on.
+    fg_host : str
+        The FlightGear host whose packets are accepted (resolved now).
+    listen : str
+        Address to bind; 127.0.0.1 by default.
+    rate_hz : float
+        How often the socket is read and the inputs written.
+
+    Attributes
+    ----------
+    received, accepted, rejected, foreign : int
+        Datagrams read; valid v27 packets used; malformed or wrong-version
+        ones; ones from another host.
+    """
+
+    def __init__(self, vehicle, port, fg_host="127.0.0.1", listen="127.0.0.1", rate_hz=50.0):
+        if vehicle not in PILOT_MAPS:
+            raise StreamError(f"no pilot mapping for {vehicle!r}; known: {', '.join(sorted(PILOT_MAPS))}")
+        self.map = PILOT_MAPS[vehicle]
+        self.commands = tuple(sig for sig, *_ in self.map)
+        self.measures = self.commands          # read back, to leave them alone until a packet comes
+        try:
+            self.fg_ip = socket.getaddrinfo(fg_host, None, socket.AF_INET, socket.SOCK_DGRAM)[0][4][0]
+        except (socket.gaierror, UnicodeError) as exc:
+            raise StreamError(f"FlightGear host {fg_host!r} does not resolve: {exc}") from None
+        self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        try:
+            self.sock.bind((listen, int(port)))
+        except OSError as exc:
+            self.sock.close()
+            raise StreamError(f"cannot listen for controls on {listen}:{port}: {exc}") from None
+        self.sock.setblocking(False)
+        self.port = self.sock.getsockname()[1]
+        self.rate_hz = rate_hz
+        self.received = self.accepted = self.rejected = self.foreign = 0
+        self.latest = None
+
+    def close(self):
+        self.sock.close()
+
+    def _poll(self):
+        while True:
+            try:
+                data, (ip, _) = self.sock.recvfrom(2048)
+            except (BlockingIOError, InterruptedError):
+                return
+            except OSError:
+                return
+            self.received += 1
+            if ip != self.fg_ip:
+                self.foreign += 1
+                continue
+            try:
+                pkt = decode_ctrls(data)
+            except ValueError:
+                self.rejected += 1
+                continue
+            values = [pkt[f] if i is None else pkt[f][i] for _, f, i, _, _ in self.map if f is not None]
+            if not all(math.isfinite(v) for v in values):
+                self.rejected += 1
+                continue
+            self.accepted += 1
+            self.latest = pkt
+
+    def step(self, t, m):
+        self._poll()
+        if self.latest is None:
+            return dict(m)          # before the first packet: the inputs stay as the scenario set them
+        out = {}
+        for sig, field, idx, scale, off in self.map:
+            if field is None:
+                out[sig] = off
+            else:
+                v = self.latest[field] if idx is None else self.latest[field][idx]
+                out[sig] = off + scale * v
+        return out
+
+    def attach(self, sim):
+        """Add to `sim`, after its own laws (it overrides them on its channels)."""
+        sim.add_law(self)
+        return self
+
+
+__all__ = ["PILOT_MAPS", "PilotInput"]
