@@ -72,6 +72,7 @@ def test_bench_json():
     assert set(data) >= {"raw_steps_per_s", "closed_loop_steps_per_s", "ratio"}
     assert data["raw_steps_per_s"] > 0 and 0 < data["ratio"]
     assert data["ratio"] == pytest.approx(data["closed_loop_steps_per_s"] / data["raw_steps_per_s"])
+    assert data["stream_ratio"] == pytest.approx(data["streamed_steps_per_s"] / data["closed_loop_steps_per_s"])
 
 
 def test_check_trim_linearize_json(capsys):

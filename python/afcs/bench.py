@@ -16,12 +16,19 @@ from .scenarios.qballx4 import hover_simulation
 
 @dataclass(frozen=True)
 class BenchResult:
-    """Steps per second of the two runs and their ratio (closed-loop / raw)."""
+    """Steps per second of the runs and their ratios.
+
+    ``streamed_steps_per_s`` is the closed-loop run again with a FlightGear
+    stream at 60 Hz to a port nobody listens on; ``stream_ratio`` is its
+    speed over the closed-loop run's (1: the stream costs nothing).
+    """
 
     raw_steps_per_s: float
     closed_loop_steps_per_s: float
     ratio: float
     steps: int
+    streamed_steps_per_s: float = float("nan")
+    stream_ratio: float = float("nan")
 
     def to_dict(self):
         """JSON-ready dict."""
@@ -35,8 +42,16 @@ def bench(duration=30.0, repeat=3):
     -------
     BenchResult
     """
+    import socket
+
+    from .stream import FlightGearStream
+
     steps = int(round(duration * 400.0))
-    raw, closed = 0.0, 0.0
+    raw, closed, streamed = 0.0, 0.0, 0.0
+    probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    probe.bind(("127.0.0.1", 0))
+    dead_port = probe.getsockname()[1]
+    probe.close()                         # nobody listens there
     for _ in range(repeat):
         sim, geo = hover_simulation()
         sim.initialize()
@@ -52,7 +67,15 @@ def bench(duration=30.0, repeat=3):
         t0 = time.perf_counter()
         sim.run(duration)
         closed = max(closed, steps / (time.perf_counter() - t0))
-    return BenchResult(raw, closed, closed / raw, steps)
+
+        sim, geo = hover_simulation()
+        sim.add_law(CascadedPID(geo, ref))
+        stream = FlightGearStream("127.0.0.1", dead_port, rate_hz=60.0).attach(sim)
+        t0 = time.perf_counter()
+        sim.run(duration)
+        streamed = max(streamed, steps / (time.perf_counter() - t0))
+        stream.close()
+    return BenchResult(raw, closed, closed / raw, steps, streamed, streamed / closed)
 
 
 @dataclass(frozen=True)

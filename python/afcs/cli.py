@@ -240,6 +240,8 @@ def cmd_bench(args):
         print(f"raw JSBSim            {res.raw_steps_per_s:10.0f} steps/s")
         print(f"closed loop (Simulation + baseline PID at 200 Hz)  {res.closed_loop_steps_per_s:10.0f} steps/s")
         print(f"ratio                 {res.ratio:10.2f}")
+        print(f"closed loop streaming to FlightGear at 60 Hz (nobody listening)  {res.streamed_steps_per_s:10.0f} "
+              f"steps/s, {res.stream_ratio:.2f} of the closed loop")
     return 0
 
 

@@ -324,6 +324,15 @@ class Simulation:
             law.reset(self.fdm.get_sim_time(), {b.name: b.read() for b in meas})
         return law
 
+    def reader(self, names):
+        """A callable returning the current SI values of `names` (signals or property paths) as a list.
+
+        For observers that read only now and then (a stream sending at its own
+        rate), instead of having every step's measurements built for them.
+        """
+        getters = [(b.get, b.scale, b.offset) for b in (self._bind(n) for n in names)]
+        return lambda: [g() * s + o for g, s, o in getters]
+
     def add_event(self, event):
         """Schedule an :class:`Event` (its keys are checked now)."""
         for key, val in event.set.items():

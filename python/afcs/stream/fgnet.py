@@ -89,12 +89,31 @@ class FDMCodec:
         self._struct = struct.Struct("!" + "".join(f"{n}{t}" if n > 1 else t for _, t, n in self.fields))
         self.size = self._struct.size
         self._defaults = []
+        self._offsets = {}
+        k = 0
         for name, typ, n in self.fields:
             zero = 0 if typ in "Ii" else 0.0
             self._defaults.append((name, n, zero, typ in "Ii"))
+            self._offsets[name] = (k, n, typ in "Ii")
+            k += n
+        self.template = self._flat({})
+
+    def slot(self, name, index=0):
+        """Position of a field (element `index` of an array) in the flat value list, and if it is an integer."""
+        k, n, integer = self._offsets[name]
+        if not 0 <= index < n:
+            raise IndexError(f"{name} has {n} elements")
+        return k + index, integer
+
+    def pack(self, flat):
+        """A packet from a complete flat value list (the fast path: start from :attr:`template`)."""
+        return self._struct.pack(*flat)
 
     def encode(self, values):
         """A packet from a dict of field values (missing fields are zero; arrays as sequences)."""
+        return self._struct.pack(*self._flat(values))
+
+    def _flat(self, values):
         flat = []
         for name, n, zero, integer in self._defaults:
             v = values.get(name)
@@ -108,7 +127,7 @@ class FDMCodec:
                 if integer:
                     v = [int(round(x)) for x in v]
                 flat.extend(v + [zero] * (n - len(v)))
-        return self._struct.pack(*flat)
+        return flat
 
     def decode(self, packet):
         """The fields of a packet (ValueError if its size or version is not this codec's)."""

@@ -105,7 +105,22 @@ class FlightGearStream(Law):
         fields = fields_for(sim)
         self._fields = fields
         self._const = constants_for(sim)
-        self.measures = tuple(sorted({prop for _, parts in fields for prop, _ in parts}))
+        props = tuple(sorted({prop for _, parts in fields for prop, _ in parts}))
+        # read only when a packet is due, not every step the law runs
+        self._read = sim.reader(props)
+        index = {prop: k for k, prop in enumerate(props)}
+        # the packet as a template with the constants in, and where each property goes
+        c = self.codec
+        self._template = list(c.template)
+        for name, value in self._const.items():
+            for i, v in enumerate(value if isinstance(value, (list, tuple)) else [value]):
+                self._template[c.slot(name, i)[0]] = v
+        self._plan = []
+        for name, parts in fields:
+            for i, (prop, scale) in enumerate(parts):
+                pos, integer = c.slot(name, i)
+                self._plan.append((pos, index[prop], scale, integer))
+        self._time_slot = c.slot("cur_time")[0]
         # run often enough to hit the send times within a step or two, on a divisor of the JSBSim rate
         steps = max(1, int((1.0 / sim.dt) // (2.0 * self.send_rate)))
         self.rate_hz = 1.0 / (steps * sim.dt)
@@ -121,19 +136,20 @@ class FlightGearStream(Law):
         with contextlib.suppress(OSError):
             self.sock.close()
 
-    def packet(self, m):
-        """The packet for measurements `m` (property path -> raw value)."""
-        values = dict(self._const)
-        for name, parts in self._fields:
-            vals = [m[prop] * scale for prop, scale in parts]
-            values[name] = vals[0] if len(vals) == 1 and name not in _ARRAYS else vals
-        values["cur_time"] = int(time.time())
-        return self.codec.encode(values)
+    def packet(self):
+        """The packet for the vehicle's state now."""
+        values = self._read()
+        flat = self._template.copy()
+        for pos, k, scale, integer in self._plan:
+            v = values[k] * scale
+            flat[pos] = int(round(v)) if integer else v
+        flat[self._time_slot] = int(time.time())
+        return self.codec.pack(flat)
 
     def step(self, t, m):
         if t + 1e-9 >= self._next:
             try:
-                self.sock.sendto(self.packet(m), self.address)
+                self.sock.sendto(self.packet(), self.address)
                 self.sent += 1
             except OSError:
                 self.errors += 1
@@ -148,8 +164,6 @@ class FlightGearStream(Law):
         return {}
 
 
-_ARRAYS = {"eng_state", "rpm", "fuel_flow_gph", "fuel_px_psi", "egt_degf", "cht_degf", "mp_osi", "tit",
-           "oil_temp_degf", "oil_px_psi", "fuel_quantity", "wow", "gear_pos", "gear_steer", "gear_compression"}
 
 
 @contextlib.contextmanager
