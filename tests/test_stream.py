@@ -317,3 +317,25 @@ def test_a_coupled_run_streams_both_bodies_on_two_ports():
     finally:
         a.close()
         b.close()
+
+
+def test_the_pilot_flies_the_helicopter_of_a_coupled_run():
+    """PilotInput as a law of a coupled run: it writes the CH-47's stick like any of its laws."""
+    from afcs.model.slings import suspension
+    from afcs.sim import Simulation
+    from afcs.sim.coupled import CoupledSimulation
+    from afcs.stream import PilotInput, encode_ctrls
+
+    heli = Simulation("CH47", dt=1.0 / 400.0)
+    heli.set_initial(lat=0.9, lon=0.08, h=2000.0)
+    box = Simulation("Container", dt=1.0 / 400.0)
+    box.set_initial(lat=0.9, lon=0.08, h=2000.0 - 5.0)
+    pair = CoupledSimulation(heli, box, suspension(2))
+    pilot = PilotInput("CH47", 0)
+    pair.add_law(pilot)
+    tx = _sender()
+    tx.sendto(encode_ctrls({"elevator": -1.0, "throttle": [0.5]}), ("127.0.0.1", pilot.port))
+    time.sleep(0.05)
+    pair.run(0.05)
+    assert heli.get("longitudinal") == pytest.approx(0.13) and heli.get("collective") == pytest.approx(0.109)
+    pilot.close()

@@ -140,6 +140,8 @@ def cmd_fly(args):
         if sim.vehicle.name == scenario.vehicle:
             pilot.attach(sim)
 
+    # a coupled run (the CH-47 with its load): the pilot flies the helicopter
+    take_controls.coupled = lambda pair: pair.add_law(pilot)
     Simulation.observers.append(take_controls)
     try:
         with streaming(host, port, args.fg_version, args.fg_rate, realtime=True):
