@@ -324,11 +324,8 @@ class QuadrotorMRAC(Law):
         d_psi = m["psi"] - self._psi_ref
         e_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
         a_psi = float(self.yaw([e_psi, m["r"]], [0.0], dt)[0])
-        cos_tilt = max(0.5, math.cos(m["phi"]) * math.cos(m["theta"]))
-        thrust = g.mass * max(0.1 * g.gravity, g.gravity + a_h) / cos_tilt
-        u = g.mix(thrust, g.ixx * a_phi, g.iyy * a_theta, g.izz * a_psi)
-        top = g.pwm_max
-        u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in u]
+        thrust = g.tilted_thrust(max(0.1 * g.gravity, g.gravity + a_h), m["phi"], m["theta"])
+        u1, u2, u3, u4 = g.clip_pwm(g.mix(thrust, g.ixx * a_phi, g.iyy * a_theta, g.izz * a_psi))
         h_model = self.mit.ym[0] if self.mit is not None else float(self.height.xm[0])
         f_h = float(self.height.f[0]) if self.mit is None else float(self.mit.k[2] * self.mit.integral)
         return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": xr, "y_ref": yr, "z_ref": zr,

@@ -78,6 +78,27 @@ class QuadrotorGeometry:
         k = self.motor_gain
         return ((c - dm - dn) / k, (c + dm - dn) / k, (c + dl + dn) / k, (c - dl + dn) / k)
 
+    def tilted_thrust(self, lift, phi, theta):
+        """Total thrust (N) whose vertical share gives the specific `lift` (m/s^2) at this attitude.
+
+        Divided by cos(phi) cos(theta), bounded at 0.5 so a steep tilt does not ask for
+        unbounded thrust.
+        """
+        c = math.cos(phi) * math.cos(theta)
+        return self.mass * lift / (c if c > 0.5 else 0.5)
+
+    def clip_pwm(self, u, effectiveness=1.0):
+        """PWMs divided by the assumed rotor `effectiveness` and clipped to [0, pwm_max].
+
+        Examples
+        --------
+        >>> g = QuadrotorGeometry(1.4, 9.8, .03, .03, .04, .2, 120., 1 / 30, .0667)
+        >>> g.clip_pwm((-0.01, 0.02, 0.05, 0.09), effectiveness=0.5)
+        (0.0, 0.04, 0.0667, 0.0667)
+        """
+        top = self.pwm_max
+        return tuple(top if v > top else (0.0 if v < 0.0 else v) for v in (x / effectiveness for x in u))
+
 
 @dataclass
 class CascadedPIDSettings:
@@ -155,25 +176,14 @@ class CascadedPID(Law):
         a_n = axr + self._pn(xr - m["x"], vxr - m["vn"])
         a_e = ayr + self._pe(yr - m["y"], vyr - m["ve"])
         a_d = azr + self._pd(zr - m["z"], vzr - m["vd"])
-        grav = g.gravity
-        lift = grav - a_d  # specific thrust needed, m/s^2
-        if lift < 0.1 * grav:
-            lift = 0.1 * grav
         psi, phi, theta = m["psi"], m["phi"], m["theta"]
-        c, s = math.cos(psi), math.sin(psi)
-        tilt = self._tilt
-        theta_c = math.atan2(-(c * a_n + s * a_e), lift)
-        theta_c = tilt if theta_c > tilt else (-tilt if theta_c < -tilt else theta_c)
-        phi_c = math.atan2((c * a_e - s * a_n) * math.cos(theta_c), lift)
-        phi_c = tilt if phi_c > tilt else (-tilt if phi_c < -tilt else phi_c)
-        tilt_cos = math.cos(phi) * math.cos(theta)
-        thrust = g.mass * lift / (tilt_cos if tilt_cos > 0.5 else 0.5)
+        lift, phi_c, theta_c = thrust_and_attitude((a_n, a_e, a_d), psi, g.gravity, self._tilt)
+        thrust = g.tilted_thrust(lift, phi, theta)
         d_psi = self._psi_ref - psi
         e_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
         u = g.mix(thrust, g.ixx * self._roll(phi_c - phi, -m["p"]),
                   g.iyy * self._pitch(theta_c - theta, -m["q"]), g.izz * self._yaw(e_psi, -m["r"]))
-        top, eff = g.pwm_max, self.effectiveness
-        u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in (x / eff for x in u)]
+        u1, u2, u3, u4 = g.clip_pwm(u, self.effectiveness)
         return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": xr, "y_ref": yr,
                 "z_ref": zr, "phi_cmd": phi_c, "theta_cmd": theta_c}
 
@@ -358,15 +368,12 @@ class QuadrotorTrackingLaw(Law):
         roll = g.ixx * alpha[0] - (g.iyy - g.izz) * q * r + kr * p
         pitch = g.iyy * alpha[1] - (g.izz - g.ixx) * p * r + kr * q
         yaw = g.izz * alpha[2] - (g.ixx - g.iyy) * p * q + kr * r
-        tilt_cos = math.cos(phi) * math.cos(theta)
-        thrust = g.mass * lift / (tilt_cos if tilt_cos > 0.5 else 0.5)
-        u = g.mix(thrust, roll, pitch, yaw)
+        u = g.mix(g.tilted_thrust(lift, phi, theta), roll, pitch, yaw)
         if self.motor_bandwidth:
             prev = self._u_prev if self._u_prev is not None else u
             self._u_prev = u
             lead = 1.0 / (self.motor_bandwidth * dt)
             u = [v + lead * (v - w) for v, w in zip(u, prev)]
-        top = g.pwm_max
-        u1, u2, u3, u4 = [top if v > top else (0.0 if v < 0.0 else v) for v in u]
+        u1, u2, u3, u4 = g.clip_pwm(u)
         return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": ref[0][0], "y_ref": ref[0][1],
                 "z_ref": ref[0][2], "phi_cmd": phi_c, "theta_cmd": theta_c, "psi_cmd": psi_c}

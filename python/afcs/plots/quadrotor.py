@@ -21,16 +21,19 @@ def _mark_events(ax, result):
                         color="tab:red", ha="left", va="top", rotation=90)
 
 
-def track_plot(result):
-    """Path in the horizontal plane against the reference (book Fig. 6 style)."""
-    df = result.timeseries
-    fig, ax = plt.subplots(figsize=(4.5, 4.5))
+def _draw_track(ax, df):
     ax.plot(df["y_ref"], df["x_ref"], "k--", lw=1, label="reference")
     ax.plot(df["y"], df["x"], "tab:blue", lw=1.2, label="Qball-X4")
     ax.set_xlabel("east y [m]")
-    ax.set_ylabel("north x [m]")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
+
+
+def track_plot(result):
+    """Path in the horizontal plane against the reference (book Fig. 6 style)."""
+    fig, ax = plt.subplots(figsize=(4.5, 4.5))
+    _draw_track(ax, result.timeseries)
+    ax.set_ylabel("north x [m]")
     ax.legend(loc="best", fontsize=8)
     ax.set_title(result.scenario)
     fig.tight_layout()
@@ -93,13 +96,8 @@ def cases_track_plot(result, cases=None):
     names = list(cases or result.cases)
     fig, axs = plt.subplots(1, len(names), figsize=(3.4 * len(names), 3.6), squeeze=False)
     for ax, name in zip(axs[0], names):
-        df = result.cases[name].timeseries
-        ax.plot(df["y_ref"], df["x_ref"], "k--", lw=1, label="reference")
-        ax.plot(df["y"], df["x"], "tab:blue", lw=1.2, label="Qball-X4")
+        _draw_track(ax, result.cases[name].timeseries)
         ax.set_title(name, fontsize=9)
-        ax.set_xlabel("east y [m]")
-        ax.set_aspect("equal", adjustable="datalim")
-        ax.grid(True, alpha=0.3)
     axs[0][0].set_ylabel("north x [m]")
     axs[0][0].legend(loc="best", fontsize=7)
     fig.suptitle(result.scenario, fontsize=10)

@@ -88,6 +88,35 @@ def square_reference(start_height, height, side, leg_time, climb_time=4.0, pause
     return Waypoints(ts, pts), t_start, t
 
 
+def fly_from_floor(law_factory, reference_factory, params, faults, progress=None, duration_extra=4.0):
+    """Take off from the lab floor and fly one case.
+
+    Parameters
+    ----------
+    law_factory : callable
+        ``law_factory(geometry, reference, sim)`` -> Law.
+    reference_factory : callable
+        ``reference_factory(h0)`` -> ``(reference, t_start, t_end)``.
+    faults : sequence of (float, dict, str)
+        ``(time s, {failure property: value}, label)``.
+
+    Returns
+    -------
+    tuple
+        ``(SimResult, law, t_start, t_end)``.
+    """
+    sim = Simulation("QballX4", dt=1.0 / params["sim_rate"])
+    sim.set_initial(lat=LAB_LAT, lon=LAB_LON)
+    geo = qballx4_geometry(sim, params["height"])
+    ref, t_start, t_end = reference_factory(sim.get("h"))
+    law = law_factory(geo, ref, sim)
+    sim.add_law(law)
+    for t, values, label in faults:
+        sim.add_event(Event(t, values, label=label))
+    res = sim.run(t_end + duration_extra, progress=progress)
+    return res, law, t_start, t_end
+
+
 class SquareScenario(Scenario):
     """Qball-X4 tracks a square with the baseline cascaded PID (ch. 5 sec. 4.1)."""
 
@@ -106,16 +135,18 @@ class SquareScenario(Scenario):
     )
 
     def simulate(self, params, progress=None):
-        sim = Simulation(self.vehicle, dt=1.0 / params["sim_rate"])
-        sim.set_initial(lat=LAB_LAT, lon=LAB_LON)  # resting on the ground
-        geo = qballx4_geometry(sim, params["height"])
-        h0 = sim.get("h")
-        ref, t_start, t_end = square_reference(h0, params["height"], params["side"], params["leg_time"])
-        sim.add_law(CascadedPID(geo, ref, CascadedPIDSettings(rate_hz=params["law_rate"])))
-        if params["loss"] > 0:
-            sim.add_event(Event(params["fault_time"], {"failures/rotors/effectiveness": 1.0 - params["loss"]},
-                                label=f"{100 * params['loss']:.0f} % thrust loss"))
-        res = sim.run(t_end + 4.0, progress=progress)
+        resting = []
+
+        def reference(h0):
+            resting.append(h0)
+            return square_reference(h0, params["height"], params["side"], params["leg_time"])
+
+        faults = [(params["fault_time"], {"failures/rotors/effectiveness": 1.0 - params["loss"]},
+                   f"{100 * params['loss']:.0f} % thrust loss")] if params["loss"] > 0 else []
+        res, law, t_start, t_end = fly_from_floor(
+            lambda geo, ref, sim: CascadedPID(geo, ref, CascadedPIDSettings(rate_hz=params["law_rate"])),
+            reference, params, faults, progress)
+        geo, h0 = law.geometry, resting[0]
         metrics = square_metrics(res.timeseries, t_start, t_end, params["fault_time"] if params["loss"] else None)
         metrics["completed"] = 1.0 if res.completed else 0.0
         metrics["hover_pwm"] = geo.hover_pwm
@@ -136,34 +167,45 @@ class SquareScenario(Scenario):
                 "attitude": attitude_plot(result), "motors": motor_plot(result)}
 
 
+def tracking_metrics(df, t_from, t_to):
+    """Tracking errors between two times of a run with ``x_ref``, ``y_ref``, ``z_ref`` columns.
+
+    Returns
+    -------
+    dict
+        ``rms_error_m`` (3-D), ``rms_error_horizontal_m``, ``max_error_m``,
+        ``max_height_loss_m`` (largest drop below the height reference, >= 0).
+    """
+    d = df[(df["t"] >= t_from) & (df["t"] <= t_to)]
+    if d.empty:
+        nan = float("nan")
+        return {"rms_error_m": nan, "rms_error_horizontal_m": nan, "max_error_m": nan,
+                "max_height_loss_m": nan}
+    eh2 = (d["x"] - d["x_ref"]) ** 2 + (d["y"] - d["y_ref"]) ** 2
+    ev = d["z"] - d["z_ref"]          # down positive: positive is below the reference
+    return {"rms_error_m": float(np.sqrt((eh2 + ev ** 2).mean())),
+            "rms_error_horizontal_m": float(np.sqrt(eh2.mean())),
+            "max_error_m": float(np.sqrt(eh2 + ev ** 2).max()),
+            "max_height_loss_m": float(max(0.0, ev.max()))}
+
+
 def square_metrics(df, t_start, t_end, fault_time=None):
     """Tracking metrics over the square, from a time history with references.
 
     Returns
     -------
     dict
-        ``rms_error_m`` (3-D), ``rms_error_horizontal_m``,
-        ``rms_error_vertical_m``, ``max_error_m``, ``min_height_m`` (while
-        tracking), ``final_height_m`` and, with a fault,
-        ``max_height_loss_m`` after it.
+        Those of :func:`tracking_metrics` over the square (but
+        ``max_height_loss_m``), ``rms_error_vertical_m``, ``min_height_m``
+        (while tracking), ``final_height_m`` and, with a fault,
+        ``max_height_loss_m`` after it (signed: negative when it stays above).
     """
-    w = (df["t"] >= t_start) & (df["t"] <= t_end)
-    if not w.any():
-        nan = float("nan")
-        return {"rms_error_m": nan, "rms_error_horizontal_m": nan, "rms_error_vertical_m": nan,
-                "max_error_m": nan, "min_height_m": float(df["h"].min()),
-                "final_height_m": float(df["h"].iloc[-1])}
-    d = df[w]
-    eh2 = (d["x"] - d["x_ref"]) ** 2 + (d["y"] - d["y_ref"]) ** 2
-    ev2 = (d["z"] - d["z_ref"]) ** 2
-    out = {
-        "rms_error_m": float(np.sqrt((eh2 + ev2).mean())),
-        "rms_error_horizontal_m": float(np.sqrt(eh2.mean())),
-        "rms_error_vertical_m": float(np.sqrt(ev2.mean())),
-        "max_error_m": float(np.sqrt(eh2 + ev2).max()),
-        "min_height_m": float(d["h"].min()),
-        "final_height_m": float(df["h"].iloc[-1]),
-    }
+    out = tracking_metrics(df, t_start, t_end)
+    del out["max_height_loss_m"]
+    d = df[(df["t"] >= t_start) & (df["t"] <= t_end)]
+    out["rms_error_vertical_m"] = float(np.sqrt(((d["z"] - d["z_ref"]) ** 2).mean())) if len(d) else float("nan")
+    out["min_height_m"] = float((d if len(d) else df)["h"].min())
+    out["final_height_m"] = float(df["h"].iloc[-1])
     if fault_time is not None:
         after = df[df["t"] >= fault_time]
         out["max_height_loss_m"] = float((after["z"] - after["z_ref"]).max()) if len(after) else float("nan")

@@ -14,66 +14,15 @@ import numpy as np
 
 from ..assess import Criterion, evaluate
 from ..errors import ParameterError
-from ..sim import Event, Simulation
+from ..sim import Event
 from .base import Parameter, Scenario, ScenarioResult
-from .qballx4 import LAB_LAT, LAB_LON, qballx4_geometry, square_reference
+from .qballx4 import fly_from_floor, square_reference, tracking_metrics
 
 
 #: The rates every Qball-X4 experiment takes: the law's (the chapter's laws ran at
 #: 200 Hz on board) and JSBSim's.
 RATES = (Parameter("law_rate", 200.0, "rate of the law (book: 200 Hz on board)", "Hz", 50.0, 400.0),
          Parameter("sim_rate", 400.0, "JSBSim rate", "Hz", 100.0, 2000.0))
-
-
-def _fly(law_factory, reference_factory, params, faults, progress=None, duration_extra=4.0):
-    """Take off from the lab floor and fly one case.
-
-    Parameters
-    ----------
-    law_factory : callable
-        ``law_factory(geometry, reference, sim)`` -> Law.
-    reference_factory : callable
-        ``reference_factory(h0)`` -> ``(reference, t_start, t_end)``.
-    faults : sequence of (float, dict, str)
-        ``(time s, {failure property: value}, label)``.
-
-    Returns
-    -------
-    tuple
-        ``(SimResult, law, t_start, t_end)``.
-    """
-    sim = Simulation("QballX4", dt=1.0 / params["sim_rate"])
-    sim.set_initial(lat=LAB_LAT, lon=LAB_LON)
-    geo = qballx4_geometry(sim, params["height"])
-    ref, t_start, t_end = reference_factory(sim.get("h"))
-    law = law_factory(geo, ref, sim)
-    sim.add_law(law)
-    for t, values, label in faults:
-        sim.add_event(Event(t, values, label=label))
-    res = sim.run(t_end + duration_extra, progress=progress)
-    return res, law, t_start, t_end
-
-
-def tracking_metrics(df, t_from, t_to):
-    """Tracking errors between two times of a run with ``x_ref``, ``y_ref``, ``z_ref`` columns.
-
-    Returns
-    -------
-    dict
-        ``rms_error_m`` (3-D), ``rms_error_horizontal_m``, ``max_error_m``,
-        ``max_height_loss_m`` (largest drop below the height reference, >= 0).
-    """
-    d = df[(df["t"] >= t_from) & (df["t"] <= t_to)]
-    if d.empty:
-        nan = float("nan")
-        return {"rms_error_m": nan, "rms_error_horizontal_m": nan, "max_error_m": nan,
-                "max_height_loss_m": nan}
-    eh2 = (d["x"] - d["x_ref"]) ** 2 + (d["y"] - d["y_ref"]) ** 2
-    ev = d["z"] - d["z_ref"]          # down positive: positive is below the reference
-    return {"rms_error_m": float(np.sqrt((eh2 + ev ** 2).mean())),
-            "rms_error_horizontal_m": float(np.sqrt(eh2.mean())),
-            "max_error_m": float(np.sqrt(eh2 + ev ** 2).max()),
-            "max_height_loss_m": float(max(0.0, ev.max()))}
 
 
 class GSPIDThrustLossScenario(Scenario):
@@ -128,7 +77,7 @@ class GSPIDThrustLossScenario(Scenario):
         specs = (("fault-free", "ideal", 0.0, []), ("delayed", params["fdd"], params["delay"], fault),
                  ("immediate", "ideal", 0.0, fault))
         for name, kind, delay, faults in specs:
-            res, lw, t_start, t_end = _fly(law(kind, delay, bool(faults)), reference, params, faults, progress)
+            res, lw, t_start, t_end = fly_from_floor(law(kind, delay, bool(faults)), reference, params, faults, progress)
             cases[name], laws[name] = res, lw
             window = (t_start, t_end) if name == "fault-free" else (tf, t_end)
             for k, v in tracking_metrics(res.timeseries, *window).items():
@@ -207,7 +156,7 @@ class MRACThrustLossScenario(Scenario):
         for method in MRAC_METHODS:
             def make(geo, ref, sim, method=method):
                 return QuadrotorMRAC(geo, ref, MRACSettings(rate_hz=params["law_rate"], method=method))
-            res, _, _, _ = _fly(make, reference, params, [fault], progress, duration_extra=params["after"])
+            res, _, _, _ = fly_from_floor(make, reference, params, [fault], progress, duration_extra=params["after"])
             cases[method] = res
             df = res.timeseries
             after = df[df["t"] >= tf]
@@ -284,7 +233,7 @@ class SMCSquareScenario(Scenario):
                   f"propeller 4 {100 * params['damage']:.0f} % damaged")]
         cases, metrics = {}, {}
         for name, faults in (("fault-free", []), ("damaged", fault)):
-            res, _, t_start, t_end = _fly(make, reference, params, faults, progress)
+            res, _, t_start, t_end = fly_from_floor(make, reference, params, faults, progress)
             cases[name] = res
             for k, v in tracking_metrics(res.timeseries, t_start, t_end).items():
                 metrics[f"{name}.{k}"] = v

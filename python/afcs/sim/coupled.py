@@ -228,20 +228,13 @@ class CoupledSimulation:
                     n[j + 1].set_double_value(float(d[j]))
         return t
 
-    def add_law(self, law):
-        """A control law on the helicopter, run at its rate in the lock-step loop."""
-        div = self.heli._divisor(law.rate_hz, f"law {type(law).__name__}")
-        meas = [self.heli._bind(n) for n in law.measures]
-        cmds = [self.heli._bind(n) for n in law.commands]
-        self._laws.append((law, div, meas, cmds))
-        return law
-
-    def add_observer(self, body, law):
-        """A law that commands nothing (a stream) on one body, ``"heli"`` or ``"load"``."""
+    def add_law(self, law, body="heli"):
+        """A law run at its rate in the lock-step loop, on ``"heli"`` (the default) or ``"load"``."""
         sim = {"heli": self.heli, "load": self.load}[body]
-        div = sim._divisor(law.rate_hz, f"observer {type(law).__name__}")
+        div = sim._divisor(law.rate_hz, f"law {type(law).__name__}")
         meas = [sim._bind(n) for n in law.measures]
-        self._laws.append((law, div, meas, []))
+        cmds = [sim._bind(n) for n in law.commands]
+        self._laws.append((law, div, meas, cmds))
         return law
 
     def release(self, hook):

@@ -91,7 +91,6 @@ class FlightGearStream(Law):
         self.sock.setblocking(False)
         self.sent = self.errors = 0
         self.measures = ()
-        self._fields = ()
         self._const = {}
         self.rate_hz = rate_hz
 
@@ -103,7 +102,6 @@ class FlightGearStream(Law):
     def prepare(self, sim):
         """Map the properties of `sim`'s vehicle and pick the stream's step rate (no law added)."""
         fields = fields_for(sim)
-        self._fields = fields
         self._const = constants_for(sim)
         props = tuple(sorted({prop for _, parts in fields for prop, _ in parts}))
         # read only when a packet is due, not every step the law runs
@@ -187,7 +185,7 @@ def streaming(host, port, version=24, rate_hz=60.0, realtime=False):
         # two bodies, two ports: the helicopter on `port`, its load on `port + 1`
         for body, sim, p in (("heli", pair.heli, port), ("load", pair.load, port + 1)):
             s = FlightGearStream(host, p, version, rate_hz, realtime and body == "heli").prepare(sim)
-            made.append(pair.add_observer(body, s))
+            made.append(pair.add_law(s, body))
 
     observe.coupled = coupled
     Simulation.observers.append(observe)

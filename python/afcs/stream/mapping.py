@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import math
 
-FT = 0.3048
+from ..units import FT
 
 #: field -> [(property, scale)] for every vehicle; scales give the field's unit.
 COMMON = {
