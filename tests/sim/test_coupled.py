@@ -129,3 +129,47 @@ def test_coupled_trim_with_a_2_t_load_holds_in_jsbsim(speed_kt):
     assert (df["heli_theta"] - df["heli_theta"].iloc[0]).abs().max() < math.radians(0.2)
     rel = np.hypot(df["load_n"] - df["heli_n"], df["load_e"] - df["heli_e"])
     assert abs(rel.iloc[-1] - rel.iloc[0]) < 0.01
+
+
+def test_a_load_dropped_from_both_hooks_ends_the_run_when_it_hits_the_ground(hover):
+    """Both hooks opened 100 m up: the container falls free and the run stops where it lands
+    (the load's ground impact, seen between samples), not at the end of the duration."""
+    pair = _pair(hover, 2000.0)
+    pair.heli.initialize()
+    pair.heli.fdm.suspend_integration()
+    drop = [(0.5, lambda p: p.release("hook1")), (0.5, lambda p: p.release("hook2"))]
+    res = pair.run(20.0, record_hz=5.0, events=drop)
+    assert res.reason.startswith("load: ground-impact"), res.reason
+    df = res.timeseries
+    fall = df["load_d"].iloc[-1] - df["load_d"].iloc[0]
+    t_end = df["t"].iloc[-1]
+    # no sooner than a fall in vacuum, d = g t^2 / 2; the container's drag slows it a little
+    vacuum = math.sqrt(2.0 * fall / 9.81)
+    assert vacuum <= t_end - 0.5 < 1.15 * vacuum
+    h = pair.load._bind("h").read()                 # where it stopped: on the ground
+    assert -0.5 < h <= 1.2955 + 0.02             # at or through its resting height
+    assert t_end % 0.2 > 1e-6                       # between two 5 Hz samples
+
+
+def test_a_helicopter_that_falls_to_the_ground_ends_the_run():
+    """Rotors without blades 30 m up, the load released high above: the helicopter's ground impact."""
+    heli = Simulation("CH47", dt=1.0 / 400.0)
+    heli.set("propulsion/ch47/solidity", 0.0)
+    heli.set_initial(lat=0.9, lon=0.08, h=30.0)
+    box = Simulation("Container", dt=1.0 / 400.0)
+    box.set_initial(lat=0.9, lon=0.08, h=200.0)
+    pair = CoupledSimulation(heli, box, suspension(2))
+    free = [(0.0, lambda p: p.release("hook1")), (0.0, lambda p: p.release("hook2"))]
+    res = pair.run(10.0, events=free)
+    assert res.reason.startswith("helicopter: ground-impact"), res.reason
+    # 28 m of free fall to its resting height: 2.4 s
+    assert res.timeseries["t"].iloc[-1] == pytest.approx(math.sqrt(2.0 * 28.0 / 9.81), abs=0.1)
+
+
+def test_the_load_pitching_past_80_deg_on_one_hook_does_not_stop_the_run():
+    box = Simulation("Container", dt=1.0 / 400.0)
+    heli = Simulation("CH47", dt=1.0 / 400.0)
+    CoupledSimulation(heli, box, suspension(2))
+    names = {type(c).__name__ for c in box._conditions}
+    assert "AttitudeLimit" not in names and "GroundImpact" in names
+    assert "AttitudeLimit" in {type(c).__name__ for c in heli._conditions}

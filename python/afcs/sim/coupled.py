@@ -6,6 +6,13 @@ at the helicopter's hooks and at the load's sling points, equal and opposite.
 A sling that is released (its hook) or that breaks (tension above
 :data:`~afcs.model.slings.BREAKING_TENSION`, if asked) stays slack from then on.
 
+Each body's termination conditions (:mod:`afcs.sim.conditions`, those of its
+:class:`~afcs.sim.Simulation`) are checked on every recorded sample, and those
+with an envelope at every step, as in a single run: the helicopter's ground
+impact and attitude limit, the load's ground impact. The load has no attitude
+limit by default: hanging from one hook after a failure it pitches past 80 deg
+and is still carried.
+
 Sketch::
 
     heli = Simulation("CH47", dt=1/400); heli.set_trim(trim)
@@ -17,6 +24,7 @@ Sketch::
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass, field
 
@@ -28,6 +36,7 @@ from .. import earth
 from ..errors import AfcsError
 from ..units import FT, LBF
 from ..model.slings import BREAKING_TENSION, sling_function
+from .conditions import AttitudeLimit
 
 
 
@@ -82,6 +91,11 @@ class CoupledResult:
     reason: str
     broken: dict = field(default_factory=dict)
 
+    @property
+    def t_end(self):
+        """Time of the last sample, s (NaN when nothing was recorded)."""
+        return float(self.timeseries["t"].iloc[-1]) if len(self.timeseries) else math.nan
+
 
 class CoupledSimulation:
     """A helicopter and its slung load, stepped together.
@@ -120,6 +134,9 @@ class CoupledSimulation:
                             for h in hooks}
         self._point_nodes = {p: [load.node(f"external_reactions/{p}/{c}") for c in ("magnitude", "x", "y", "z")]
                              for p in points}
+        # a load hanging from one hook pitches past any attitude limit and is still carried
+        for cond in [c for c in load._conditions if isinstance(c, AttitudeLimit)]:
+            load.remove_condition(cond)
 
     # -- set-up ---------------------------------------------------------------
     def _reference(self):
@@ -231,7 +248,7 @@ class CoupledSimulation:
     def add_law(self, law, body="heli"):
         """A law run at its rate in the lock-step loop, on ``"heli"`` (the default) or ``"load"``."""
         sim = {"heli": self.heli, "load": self.load}[body]
-        div = sim._divisor(law.rate_hz, f"law {type(law).__name__}")
+        div = sim._law_divisor(law)
         meas = [sim._bind(n) for n in law.measures]
         cmds = [sim._bind(n) for n in law.commands]
         self._laws.append((law, div, meas, cmds))
@@ -277,39 +294,79 @@ class CoupledSimulation:
             self._started = True
             for law, _, meas, _ in self._laws:
                 law.reset(t0, {b.name: b.read() for b in meas})
+        checks = self._checks()
+        watch = [w for _, ws, _ in checks for w in ws]
         f = self.heli.fdm
-        for k in range(n + 1):
-            t = self.t = t0 + k * self.dt
-            while pending and pending[0][0] <= t + 0.5 * self.dt:
-                pending.pop(0)[1](self)
-            for law, div, meas, cmds in self._laws:
-                if k % div == 0:
-                    out = law.step(t, {b.name: b.read() for b in meas})
-                    for b in cmds:
-                        b.write(out[b.name])
-            tension = self._apply()
-            if k % every == 0:
-                hp, he, _, _ = _state(self.heli.fdm, ref)
-                lp, le, _, _ = _state(self.load.fdm, ref)
-                extra = [f[f"velocities/{a}-rad_sec"] for a in "pqr"] + \
-                    [f["accelerations/Nx"], f["accelerations/Ny"], f["accelerations/Nz"],
-                     f["velocities/vt-fps"] * FT]
-                rows.append([t, *hp, *he, *lp, *le, *self.last_force, *extra, *tension, *self.active,
-                             *(b.read() for b in bound)])
-                if not all(math.isfinite(x) for x in hp + lp):
-                    reason = f"nan at t = {t:.3f} s"
+        try:
+            for k in range(n + 1):
+                t = self.t = t0 + k * self.dt
+                while pending and pending[0][0] <= t + 0.5 * self.dt:
+                    pending.pop(0)[1](self)
+                for law, div, meas, cmds in self._laws:
+                    if k % div == 0:
+                        out = law.step(t, {b.name: b.read() for b in meas})
+                        for b in cmds:
+                            b.write(out[b.name])
+                tension = self._apply()
+                sample = k % every == 0
+                # conditions on every sample, and between samples when a watched signal leaves its envelope
+                stop = self._check(checks, t) if sample or (
+                    watch and not all(lo < b.read() < hi for b, lo, hi in watch)) else None
+                if sample or stop:        # the instant a condition fired ends the record
+                    hp, he, _, _ = _state(self.heli.fdm, ref)
+                    lp, le, _, _ = _state(self.load.fdm, ref)
+                    extra = [f[f"velocities/{a}-rad_sec"] for a in "pqr"] + \
+                        [f["accelerations/Nx"], f["accelerations/Ny"], f["accelerations/Nz"],
+                         f["velocities/vt-fps"] * FT]
+                    rows.append([t, *hp, *he, *lp, *le, *self.last_force, *extra, *tension, *self.active,
+                                 *(b.read() for b in bound)])
+                if stop:
+                    reason = stop
                     break
-            if k == n:
-                break
-            self.heli.fdm.run()
-            self.load.fdm.run()
+                if k == n:
+                    break
+                self.heli.fdm.run()
+                self.load.fdm.run()
+        except BaseException as exc:
+            # nothing computed is lost: the samples so far travel with the exception
+            with contextlib.suppress(AttributeError, TypeError):
+                exc.partial_result = CoupledResult(self._frame(rows, signals),
+                                                   f"error: {type(exc).__name__}: {exc}", dict(self.broken))
+            raise
+        return CoupledResult(self._frame(rows, signals), reason, dict(self.broken))
+
+    def _frame(self, rows, signals):
+        """The recorded rows as the time-history table of :class:`CoupledResult`."""
         cols = ["t", "heli_n", "heli_e", "heli_d", "heli_phi", "heli_theta", "heli_psi",
                 "load_n", "load_e", "load_d", "load_phi", "load_theta", "load_psi",
                 "sling_fn", "sling_fe", "sling_fd", "heli_p", "heli_q", "heli_r", "heli_nx", "heli_ny",
                 "heli_nz", "heli_vt"]
         cols += [f"tension.{s.name}" for s in self.slings] + [f"active.{s.name}" for s in self.slings]
         cols += list(signals)
-        return CoupledResult(pd.DataFrame(rows, columns=cols), reason, dict(self.broken))
+        return pd.DataFrame(rows, columns=cols)
+
+    def _checks(self):
+        """Per body: (label, watched (bound signal, low, high), [(condition, bound signals)])."""
+        out = []
+        for label, sim in (("helicopter", self.heli), ("load", self.load)):
+            conds = [(c, [sim._bind(n) for n in c.signals]) for c in sim._conditions]
+            bounds = {}
+            for c in sim._conditions:
+                for name, (lo, hi) in (c.envelope() or {}).items():
+                    a, b = bounds.get(name, (-math.inf, math.inf))
+                    bounds[name] = (max(a, lo), min(b, hi))
+            out.append((label, [(sim._bind(n), lo, hi) for n, (lo, hi) in bounds.items()], conds))
+        return out
+
+    @staticmethod
+    def _check(checks, t):
+        """The first condition of either body that fires at `t`, as ``"body: reason"``, or None."""
+        for label, _, conds in checks:
+            for cond, binds in conds:
+                msg = cond.check(t, {b.name: b.read() for b in binds})
+                if msg:
+                    return f"{label}: {msg}"
+        return None
 
 
 __all__ = ["CoupledResult", "CoupledSimulation"]
