@@ -113,6 +113,36 @@ def test_polymax_identifies_the_chain_modes(chain_frf):
     assert [p.marker for p in picked] == ["x", "x", "*", "*"]
 
 
+def _least_squares_poles(f, h, order, dt):
+    """The poles of PolyMAX's least-squares problem (A_na = I, one input) solved whole by SVD:
+    numerator and denominator coefficients together, without reducing the numerator out."""
+    omega = np.exp(1j * 2 * np.pi * f[:, None] * dt * np.arange(order + 1)[None, :])
+    rows = []
+    for o in range(h.shape[1]):
+        blocks = [np.zeros_like(omega)] * h.shape[1]
+        blocks[o] = omega
+        rows.append(np.hstack(blocks + [-(omega * h[:, o, 0, None])]))
+    a = np.vstack(rows)
+    a = np.vstack([a.real, a.imag])
+    coef = np.linalg.lstsq(a[:, :-1], -a[:, -1], rcond=None)[0]
+    alpha = np.append(coef[-order:], 1.0)
+    lam = np.log(np.roots(alpha[::-1]).astype(complex)) / dt
+    return sorted(abs(v) / (2 * np.pi) for v in lam if v.real < 0 and v.imag > 0)
+
+
+@pytest.mark.parametrize("order", [4, 8, 12])
+def test_polymax_poles_are_those_of_its_least_squares_problem(chain_frf, order):
+    """The reduced equations solved from the QR factor give the poles of the whole problem solved by
+    SVD (formed as normal-equation products, a pole already differed by 0.9 % at order 12). Above
+    that the monomial coefficients, and the mathematical poles with them, are ill-determined for
+    any method: there the stabilisation diagram is what picks the modes (the test above)."""
+    from afcs.design.sysid import polymax_poles
+
+    f, g, dt = chain_frf
+    ours = np.array([p.frequency_hz for p in polymax_poles(f, g, order, dt)])
+    assert np.allclose(ours, _least_squares_poles(f, g, order, dt), rtol=1e-6)
+
+
 def test_polymax_refuses_bad_input(chain_frf):
     from afcs.design.sysid import polymax_poles
 

@@ -72,7 +72,7 @@ def _fir(chain, ortfir, taps):
 
 
 def test_ortfir_on_identified_poles_cancels_the_vibration(chain, ortfir):
-    # measured: 3020x, against 1.2x for an FIR of the same size
+    # measured: 3320x, against 1.2x for an FIR of the same size
     _, ort, _, size = ortfir
     assert ort > 1000
     assert ort > 100 * _fir(chain, ortfir, size)
@@ -80,7 +80,7 @@ def test_ortfir_on_identified_poles_cancels_the_vibration(chain, ortfir):
 
 @pytest.mark.long
 def test_ortfir_does_better_than_a_hundred_tap_fir(chain, ortfir):
-    # measured: 78x for 100 taps, between the ORTFIR's 3020x and the same-size FIR's 1.2x
+    # measured: 78x for 100 taps, between the ORTFIR's 3320x and the same-size FIR's 1.2x
     _, ort, _, size = ortfir
     fir_same, fir_100 = _fir(chain, ortfir, size), _fir(chain, ortfir, 100)
     assert ort > fir_100 > fir_same

@@ -62,18 +62,18 @@ def test_gust_ortfir_reduces_wing_fold_vibration_at_least_as_much_as_the_fir(see
     # own filters: Table 4's ten poles with L = 2, a 20th-order ORTFIR against a 20-tap FIR
     res = GustORTFIRScenario().run(duration=60.0, id_duration=40.0, seed=seed, basis=basis)
     m = res.metrics
-    # the secondary path's elastic modes are Table 4's; the worst, 3.4 % (seed 0), is mode 2, which the
-    # flap barely excites (its participation is a fifth of the gust's)
-    found = m["secondary_path_frequencies_hz"]
-    assert len(found) >= 3
-    for f in found:
-        assert min(abs(f / t[0] - 1) for t in TABLE4) < 0.04
+    # the secondary path's elastic modes are Table 4's five, each once (measured: within 0.4 %, seeds 0
+    # and 3; the normal-equation PolyMAX found two or three, depending on the LAPACK build)
+    found = sorted(m["secondary_path_frequencies_hz"])
+    assert len(found) == len(TABLE4)
+    for f, (table, _) in zip(found, TABLE4):
+        assert abs(f / table - 1) < 0.01
     # the same order for both filters
     assert m["fir_order"] == m["ortfir_order"] >= 20
     if basis == "table4":
         assert m["ortfir_order"] == 20 and m["ortfir_blocks"] == 2
-    # measured: seed 0, ORTFIR 5.0x against FIR 1.95x; seed 3, 6.6x against 2.5x; Table 4's basis
-    # (seed 0), 4.4x against 2.2x
+    # measured: seed 0, ORTFIR 4.8x against FIR 2.4x; seed 3, 7.0x against 2.3x; Table 4's basis
+    # (seed 0), 4.7x against 2.4x
     assert m["ortfir_wing_fold_reduction"] >= 4.0
     assert m["fir_wing_fold_reduction"] > 1.5
     assert m["ortfir_over_fir"] >= 1.0

@@ -58,10 +58,12 @@ ID_BAND = (2.0, 30.0)
 #: RLS of the feedforward filters: the variable forgetting factor of eqs (19)-(23).
 RLS = RLSSettings(lambda_min=0.999, rho=0.0, p0=10.0)
 #: Consecutive stable orders a PolyMAX pole needs, and the relative frequency
-#: within which two selected poles are one (noise-free records from a
-#: deterministic model: three orders suffice; neighbouring clusters of a
-#: 10 %-damped mode can both qualify).
-MIN_ORDERS = 3
+#: within which two selected poles are one (neighbouring clusters of a
+#: 10 %-damped mode can both qualify). Five orders, as on the 4-DOF chain: with
+#: three, 60 s records at seeds 0-2 also kept lightly damped mathematical
+#: poles (0.05-0.8 %, at 22.7-29.0 Hz) and one at 4.2 Hz; with five, seeds 0-3
+#: give Table 4's five modes and nothing else.
+MIN_ORDERS = 5
 MERGE = 0.03
 #: Book ch. 4, Table 4: the five modes of the chapter's feedforward filter (Hz, damping fraction).
 TABLE4 = ((5.9246, 0.045311), (10.083, 0.04182), (13.602, 0.10072), (18.377, 0.027409), (21.569, 0.025183))

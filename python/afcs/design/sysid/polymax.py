@@ -87,7 +87,7 @@ def polymax_poles(f, frf, order, dt, weights=None, constraint="highest"):
     constraint : {"highest", "lowest"}
         A_na = I (PolyMAX, the chapter's choice) or A_0 = I (the classical
         one of Fig. 6b). On the 4-DOF chain both find the four modes; at
-        order 40 the first leaves 15 stable poles in 1-20 Hz, the second 10,
+        order 40 the first leaves 17 stable poles in 1-20 Hz, the second 5,
         so the chapter's contrast in the number of stable mathematical poles
         is not reproduced there.
 
@@ -109,21 +109,26 @@ def polymax_poles(f, frf, order, dt, weights=None, constraint="highest"):
     nf, p, m = h.shape
     w = np.ones((nf, p)) if weights is None else np.asarray(weights, dtype=float)
     omega = np.exp(1j * 2 * np.pi * f[:, None] * dt * np.arange(order + 1)[None, :])  # (nf, n+1)
-    big_m = np.zeros(((order + 1) * m, (order + 1) * m))
+    if constraint not in ("highest", "lowest"):
+        raise ParameterError(f"constraint {constraint!r}: highest or lowest")
+    # The reduced normal equations M alpha = 0, M = sum_o (T - S^T R^-1 S), written as M = sum_o R22^T R22
+    # with R22 the denominator block of the QR factor of the real-stacked [X Y]: solving the stacked
+    # R22 by least squares keeps the condition of the data, not its square (at order 40 the normal
+    # equations' answer changed with the LAPACK build).
+    rows = []
+    nb = order + 1
     for o in range(p):
         x = w[:, o, None] * omega                                      # (nf, n+1)
         y = -(w[:, o, None, None] * omega[:, :, None] * h[:, o, None, :]).reshape(nf, -1)  # (nf, (n+1) m)
-        r = np.real(x.conj().T @ x)
-        s = np.real(x.conj().T @ y)
-        t = np.real(y.conj().T @ y)
-        big_m += t - s.T @ np.linalg.solve(r, s)
+        xy = np.hstack([x, y])
+        r_fac = np.linalg.qr(np.vstack([xy.real, xy.imag]), mode="r")
+        rows.append(r_fac[nb:, nb:])
+    r22 = np.vstack(rows)
     k = order * m
     if constraint == "highest":  # A_na = I: the last m x m block of alpha is the identity
-        alpha = np.vstack([np.linalg.solve(big_m[:k, :k], -big_m[:k, k:]), np.eye(m)])
-    elif constraint == "lowest":  # A_0 = I
-        alpha = np.vstack([np.eye(m), np.linalg.solve(big_m[m:, m:], -big_m[m:, :m])])
-    else:
-        raise ParameterError(f"constraint {constraint!r}: highest or lowest")
+        alpha = np.vstack([np.linalg.lstsq(r22[:, :k], -r22[:, k:], rcond=None)[0], np.eye(m)])
+    else:  # A_0 = I
+        alpha = np.vstack([np.eye(m), np.linalg.lstsq(r22[:, m:], -r22[:, :m], rcond=None)[0]])
     blocks = [alpha[r * m:(r + 1) * m, :] for r in range(order + 1)]
     # det A(z) = 0 is unchanged by A(z) A_na^-1, which makes the polynomial monic
     inv_top = np.linalg.inv(blocks[-1])
@@ -156,6 +161,8 @@ class StabilisationDiagram:
         Order -> list of (frequency_stable, damping_stable) per pole.
     f_tol, damping_tol : float
         Relative tolerances of the stability criteria.
+    fitted_hz : tuple of float, optional
+        Lowest and highest frequency of the FRF that was fitted, Hz.
     """
 
     orders: list
@@ -163,8 +170,9 @@ class StabilisationDiagram:
     stable: dict = field(default_factory=dict)
     f_tol: float = 0.01
     damping_tol: float = 0.05
+    fitted_hz: tuple = None
 
-    def select(self, band=None, min_orders=5):
+    def select(self, band=None, min_orders=5, edge=0.02):
         """Physical poles: those stable in frequency and damping over at least `min_orders` consecutive orders.
 
         Each cluster (poles within `f_tol` in frequency) gives the pole of
@@ -175,17 +183,27 @@ class StabilisationDiagram:
         band : tuple, optional
             (f_min, f_max) in Hz.
         min_orders : int
+        edge : float
+            Share of the fitted band's width, at each of its ends, where no
+            pole is taken: a pole there stands for the dynamics beyond the
+            band that the fit had to account for (on the 4-DOF chain, a
+            0.02 %-damped pole at 19.94 Hz, stable over every order, for a
+            band fitted up to 20 Hz).
 
         Returns
         -------
         list of Pole
         """
+        lo, hi = (band or (-np.inf, np.inf))
+        if self.fitted_hz is not None:
+            margin = edge * (self.fitted_hz[1] - self.fitted_hz[0])
+            lo, hi = max(lo, self.fitted_hz[0] + margin), min(hi, self.fitted_hz[1] - margin)
         runs = {}  # frequency key -> (count, last pole)
         picked = []
         for n in self.orders:
             new = {}
             for pole, (fs_, ds_) in zip(self.poles[n], self.stable.get(n, [])):
-                if band and not band[0] <= pole.frequency_hz <= band[1]:
+                if not lo <= pole.frequency_hz <= hi:
                     continue
                 key = next((kf for kf in runs if abs(kf - pole.frequency_hz) <= self.f_tol * kf), None)
                 count = runs[key][0] + 1 if (key is not None and fs_ and ds_) else 1
@@ -217,4 +235,5 @@ def stabilisation_diagram(f, frf, orders, dt, f_tol=0.01, damping_tol=0.05, weig
             marks.append((fs_, ds_))
         poles[n], stable[n] = ps, marks
         prev = ps
-    return StabilisationDiagram(orders, poles, stable, f_tol, damping_tol)
+    f = np.asarray(f, dtype=float)
+    return StabilisationDiagram(orders, poles, stable, f_tol, damping_tol, (float(f.min()), float(f.max())))
