@@ -317,3 +317,107 @@ def test_no_settings_class_takes_a_nan_or_an_infinity_its_default_is_not(cls):
                 continue                          # "no limit": an infinity is a setting there
             with pytest.raises(ParameterError, match=name):
                 cls(**{name: bad})
+
+
+# -- the QFT design tools (afcs.design.qft) ---------------------------------------------------------
+def _qft_call(fn, *args, **kwargs):
+    """`fn(...)`: refused with ParameterError, or a result whose numbers are all finite."""
+    import control
+    import numpy as np
+
+    try:
+        out = fn(*args, **kwargs)
+    except ParameterError:
+        return None
+    values = out if isinstance(out, tuple) else (out,)
+    for v in values:
+        if isinstance(v, control.TransferFunction):
+            coeffs = np.concatenate([np.ravel(v.num[0][0]), np.ravel(v.den[0][0])])
+            assert np.all(np.isfinite(coeffs)), (fn.__name__, args, kwargs, v)
+            assert np.any(v.den[0][0] != 0), (fn.__name__, args, kwargs, v)
+        elif isinstance(v, dict):
+            assert all(np.all(np.isfinite(x)) for x in v.values()), (fn.__name__, args, kwargs, v)
+        elif isinstance(v, (float, int, np.ndarray)):
+            assert np.all(np.isfinite(v)), (fn.__name__, args, kwargs, v)
+    return out
+
+
+@bounded(150)
+@given(st.lists(NUMBERS, min_size=7, max_size=7), st.integers(-3, 5))
+def test_qft_compensator_elements_are_built_or_refused(x, integrators):
+    from afcs.design.qft import shaping
+
+    gain, z, p, wz, zz, wp, zp = x
+    _qft_call(shaping.controller, gain, zeros=(z,), poles=(p,), integrators=integrators,
+              complex_zeros=((wz, zz),), complex_poles=((wp, zp),))
+    _qft_call(shaping.lead_lag, z, p)
+    _qft_call(shaping.complex_pole, wp, zp)
+
+
+@bounded(150)
+@given(st.lists(NUMBERS, min_size=5, max_size=5))
+def test_qft_specs_and_tracking_models_are_built_or_refused(x):
+    from afcs.design.qft import specs
+
+    mu, overshoot, settling, zero, lower = x
+    _qft_call(specs.stability_margins, mu)
+    _qft_call(specs.RobustStability, mu)
+    _qft_call(specs.damping_for_overshoot, overshoot)
+    _qft_call(specs.tracking_models, overshoot, settling, zero=zero, lower_pole=lower, lower_extra=(lower,))
+    for cls in (specs.OutputDisturbance, specs.InputDisturbance, specs.ControlEffort):
+        _qft_call(cls, mu)
+
+
+@pytest.fixture(scope="module")
+def qft_plants():
+    import control
+
+    from afcs.design.qft import PlantSet
+
+    return PlantSet([control.tf([1], [1, 1, 0]), control.tf([10], [1, 10, 0])])
+
+
+@bounded(60)
+@given(st.lists(NUMBERS, min_size=1, max_size=3), NUMBERS, NUMBERS)
+def test_qft_bounds_peaks_and_contours_are_computed_or_refused(qft_plants, w, mu, m_db):
+    import control
+    import numpy as np
+
+    from afcs.design.qft import RobustStability, compute_bounds, gain_for_peak, m_contour
+    from afcs.design.qft.specs import OutputDisturbance
+
+    try:
+        specs = [RobustStability(mu), OutputDisturbance(mu, name="od")]
+    except ParameterError:
+        specs = [RobustStability(1.1)]
+    try:
+        b = compute_bounds(qft_plants, specs, w)
+    except ParameterError:
+        pass
+    else:
+        assert np.all(np.isfinite(b.w)) and np.all(b.w > 0)
+        for a in b.allowed():
+            assert a.dtype == bool
+    _qft_call(gain_for_peak, control.tf([1], [1, 1, 0]), m_db)
+    try:
+        up, lo = m_contour(mu, [m_db, -180.0])
+    except ParameterError:
+        pass
+    else:                                    # NaN where the contour does not reach a phase (documented)
+        assert not np.any(np.isinf(up)) and not np.any(np.isinf(lo))
+        if mu > 1:                           # the closed contour around (-180 deg, 0 dB) reaches -180
+            assert np.isfinite(up[1]) and np.isfinite(lo[1])
+
+
+@bounded(100)
+@given(NUMBERS, NUMBERS, st.integers(-2, 6), st.sampled_from(["grid", "edges", "random", "cube"]))
+def test_qft_plant_sets_are_built_or_refused(lo, hi, n, kind):
+    import control
+
+    from afcs.design.qft import plant_set
+
+    try:
+        ps = plant_set(lambda k: control.tf([k], [1, 1, 0]), {"k": (lo, hi)}, kind=kind, n=n)
+    except ParameterError:
+        return
+    assert len(ps) >= 1

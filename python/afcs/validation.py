@@ -57,4 +57,51 @@ def check_numbers(obj):
                 raise ParameterError(f"{type(obj).__name__}.{f.name} = {value!r}: must be finite")
 
 
-__all__ = ["check_numbers"]
+def check_real(name, value, unit="", low=-math.inf, high=math.inf, *, open_low=False, open_high=False,
+               nonzero=False):
+    """`value` as a float if it is a finite real number in [low, high] (ends open on request), else
+    ParameterError naming it, its value and unit, and the range.
+
+    Parameters
+    ----------
+    name : str
+        What the number is, for the message.
+    value : object
+    unit : str
+        Its unit, for the message ("rad/s", "dB"); "" for a pure number.
+    low, high : float
+        Its range.
+    open_low, open_high : bool
+        Whether `low` (`high`) itself is excluded.
+    nonzero : bool
+        Whether 0 is refused (a zero at the origin of a normalised element).
+
+    Examples
+    --------
+    >>> check_real("zero", 2.0, "rad/s", 1e-6, 1e9)
+    2.0
+    >>> check_real("mu", 0.4, "", 0.5, 1e6, open_low=True)
+    Traceback (most recent call last):
+    ...
+    afcs.errors.ParameterError: mu = 0.4: must lie in (0.5, 1e+06]
+    """
+    if isinstance(value, (bool, str)) or not isinstance(value, numbers.Real):
+        raise ParameterError(f"{name} = {value!r}: not a real number")
+    try:
+        x = float(value)
+    except OverflowError:
+        x = math.copysign(math.inf, value)
+    unit_s = f" {unit}" if unit else ""
+    if not math.isfinite(x):
+        raise ParameterError(f"{name} = {value!r}{unit_s}: must be finite")
+    if nonzero and x == 0.0:
+        raise ParameterError(f"{name} = 0{unit_s}: must not be zero")
+    below = x <= low if open_low else x < low
+    above = x >= high if open_high else x > high
+    if below or above:
+        rng = f"{'(' if open_low else '['}{low:g}, {high:g}{')' if open_high else ']'}"
+        raise ParameterError(f"{name} = {value!r}{unit_s}: must lie in {rng}{unit_s}")
+    return x
+
+
+__all__ = ["check_numbers", "check_real"]

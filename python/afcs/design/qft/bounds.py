@@ -22,6 +22,7 @@ import control
 import numpy as np
 
 from ...errors import ParameterError
+from ...validation import check_real
 from .plants import PlantSet, frequency_response
 from .specs import Spec
 
@@ -44,6 +45,21 @@ class NicholsGrid:
     @property
     def gain_db(self):
         return np.arange(self.gain_min, self.gain_max + 1e-9, self.gain_step)
+
+
+def _array(name, values, unit, positive=False):
+    """`values` as a 1-D float array of finite numbers (positive on request), else ParameterError."""
+    try:
+        a = np.atleast_1d(np.asarray(values, dtype=float))
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError(f"{name}: {values!r} are not numbers") from None
+    if a.ndim != 1 or a.size == 0:
+        raise ParameterError(f"{name}: give one or more numbers, {unit}")
+    if not np.all(np.isfinite(a)):
+        raise ParameterError(f"{name}: {a.tolist()} {unit}: every one must be finite")
+    if positive and np.any(a <= 0):
+        raise ParameterError(f"{name}: {a.tolist()} {unit}: every one must be positive")
+    return a
 
 
 def m_contour(mu, phase_deg):
@@ -69,8 +85,10 @@ def m_contour(mu, phase_deg):
     >>> round(float(up[0]), 4), round(float(lo[0]), 4)  # 20 log10(1.1/0.1), 20 log10(1.1/2.1)
     (20.8279, -5.6165)
     """
-    c = np.cos(np.radians(np.asarray(phase_deg, dtype=float)))
-    m2 = float(mu) ** 2
+    mu = check_real("mu (the contour's magnitude)", mu, "", 0.0, 1e6, open_low=True)
+    phase = _array("open-loop phase", phase_deg, "deg")
+    c = np.cos(np.radians(phase))
+    m2 = mu ** 2
     if abs(m2 - 1.0) < 1e-12:
         g = -1.0 / (2.0 * c)
         g = np.where(g > 0, g, np.nan)
@@ -199,9 +217,7 @@ def compute_bounds(plants, specs, w, grid=None):
     if len(set(names)) != len(names) or not all(isinstance(s, Spec) for s in specs):
         raise ParameterError(f"specs must be Spec objects with distinct names, got {names}")
     grid = grid or NicholsGrid()
-    w = np.atleast_1d(np.asarray(w, dtype=float))
-    if np.any(w <= 0):
-        raise ParameterError("design frequencies must be positive")
+    w = _array("design frequencies", w, "rad/s", positive=True)
     ph, g = grid.phase_deg, grid.gain_db
     lo = (10 ** (g[None, :] / 20.0)) * np.exp(1j * np.radians(ph)[:, None])
     resp = plants.response(w)
@@ -362,9 +378,8 @@ def gain_for_peak(loop, m_db, w=None):
     """
     from scipy import optimize
 
-    if not m_db > 0:
-        raise ParameterError("the resonance peak must be above 0 dB")
-    w = np.logspace(-4, 4, 16000) if w is None else np.asarray(w, dtype=float)
+    m_db = check_real("resonance peak", m_db, "dB", 0.0, 120.0, open_low=True)
+    w = np.logspace(-4, 4, 16000) if w is None else _array("frequencies", w, "rad/s", positive=True)
     lw = frequency_response(loop, w)
 
     def peak(log_a):

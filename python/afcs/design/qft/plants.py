@@ -177,6 +177,10 @@ class PlantSet:
         return int(np.argmin(score))
 
 
+#: Most plants a set may hold (a grid of n points per parameter has n^k of them).
+MAX_PLANTS = 10000
+
+
 def plant_set(builder, ranges, kind="grid", n=3, seed=0, nominal=None):
     """Build a :class:`PlantSet` from parameter ranges.
 
@@ -210,12 +214,28 @@ def plant_set(builder, ranges, kind="grid", n=3, seed=0, nominal=None):
     >>> len(ps), ps.parameters[ps.nominal]
     (8, {'k': 1, 'a': 1})
     """
+    from ...validation import check_real
+
     if not ranges:
         raise ParameterError("plant_set needs at least one parameter range")
-    for k, (lo, hi) in ranges.items():
-        if not (np.isfinite(lo) and np.isfinite(hi)) or hi < lo:
+    checked = {}
+    for k, rng in ranges.items():
+        try:
+            lo, hi = rng
+        except (TypeError, ValueError):
+            raise ParameterError(f"range of {k}: {rng!r} is not (low, high)") from None
+        lo, hi = check_real(f"low end of {k}", lo), check_real(f"high end of {k}", hi)
+        if hi < lo:
             raise ParameterError(f"range of {k}: ({lo}, {hi}) is not an interval")
+        checked[k] = (lo, hi)
+    ranges = checked
+    if isinstance(n, bool) or not float(n).is_integer() or not 1 <= n <= MAX_PLANTS:
+        raise ParameterError(f"n = {n!r}: a whole number from 1 to {MAX_PLANTS}")
+    n = int(n)
     names = list(ranges)
+    if kind in ("grid", "edges") and n ** len(names) > MAX_PLANTS:
+        raise ParameterError(f"{n} points on {len(names)} parameters: {n ** len(names)} plants, "
+                             f"more than {MAX_PLANTS}")
     if kind in ("grid", "edges"):
         if n < 2:
             raise ParameterError("a grid needs n >= 2 points per parameter")

@@ -21,28 +21,54 @@ import numpy as np
 from scipy import optimize
 
 from ...errors import ParameterError
+from ...validation import check_real
 from .bounds import check_loop, closed_loop_poles
 from .plants import PlantSet, frequency_response
 from .specs import Tracking
 
 
+#: Magnitudes of the corner frequencies an element may have, rad/s: beyond them the normalised
+#: coefficients (1/wn^2...) leave what a product of a few elements keeps finite and meaningful.
+FREQUENCY_RANGE = (1e-6, 1e9)
+#: Largest |damping ratio| of a complex pair, and largest |gain| of a compensator.
+DAMPING_LIMIT = 100.0
+GAIN_LIMIT = 1e12
+#: Most integrators a compensator may have.
+MAX_INTEGRATORS = 4
+
+
+def _corner(name, w):
+    """A corner frequency (rad/s), either sign, its magnitude in FREQUENCY_RANGE."""
+    x = check_real(name, w, "rad/s", -FREQUENCY_RANGE[1], FREQUENCY_RANGE[1], nonzero=True)
+    if abs(x) < FREQUENCY_RANGE[0]:
+        raise ParameterError(f"{name} = {w!r} rad/s: its magnitude must be at least {FREQUENCY_RANGE[0]:g} rad/s")
+    return x
+
+
+def _pair(wn, zeta):
+    wn = check_real("natural frequency", wn, "rad/s", *FREQUENCY_RANGE)
+    return wn, check_real("damping ratio", zeta, "", -DAMPING_LIMIT, DAMPING_LIMIT)
+
+
 def real_zero(z):
     """(s/z + 1), z in rad/s (z < 0: a right-half-plane zero)."""
-    return control.tf([1.0 / z, 1.0], [1.0])
+    return control.tf([1.0 / _corner("zero", z), 1.0], [1.0])
 
 
 def real_pole(p):
     """1 / (s/p + 1), p in rad/s."""
-    return control.tf([1.0], [1.0 / p, 1.0])
+    return control.tf([1.0], [1.0 / _corner("pole", p), 1.0])
 
 
 def complex_zero(wn, zeta):
-    """(s^2/wn^2 + 2 zeta s/wn + 1)."""
+    """(s^2/wn^2 + 2 zeta s/wn + 1), wn in rad/s."""
+    wn, zeta = _pair(wn, zeta)
     return control.tf([1.0 / wn ** 2, 2 * zeta / wn, 1.0], [1.0])
 
 
 def complex_pole(wn, zeta):
-    """1 / (s^2/wn^2 + 2 zeta s/wn + 1)."""
+    """1 / (s^2/wn^2 + 2 zeta s/wn + 1), wn in rad/s."""
+    wn, zeta = _pair(wn, zeta)
     return control.tf([1.0], [1.0 / wn ** 2, 2 * zeta / wn, 1.0])
 
 
@@ -62,11 +88,13 @@ def controller(gain, zeros=(), poles=(), integrators=0, complex_zeros=(), comple
     Parameters
     ----------
     gain : float
-        Low-frequency gain (times s^n with `integrators` n).
+        Low-frequency gain (times s^n with `integrators` n), |gain| <= GAIN_LIMIT.
     zeros, poles : sequence of float
-        Real zeros and poles, rad/s.
+        Real zeros and poles, rad/s, magnitudes in FREQUENCY_RANGE.
     integrators : int
+        0 to MAX_INTEGRATORS.
     complex_zeros, complex_poles : sequence of (wn, zeta)
+        wn in FREQUENCY_RANGE (rad/s), |zeta| <= DAMPING_LIMIT.
 
     Examples
     --------
@@ -74,7 +102,11 @@ def controller(gain, zeros=(), poles=(), integrators=0, complex_zeros=(), comple
     >>> round(float(abs(g(0))), 3)
     8.855
     """
-    g = control.tf([float(gain)], [1.0])
+    gain = check_real("gain", gain, "", -GAIN_LIMIT, GAIN_LIMIT)
+    if isinstance(integrators, bool) or not float(integrators).is_integer() \
+            or not 0 <= integrators <= MAX_INTEGRATORS:
+        raise ParameterError(f"integrators = {integrators!r}: a whole number from 0 to {MAX_INTEGRATORS}")
+    g = control.tf([gain], [1.0])
     for z in zeros:
         g = g * real_zero(z)
     for p in poles:

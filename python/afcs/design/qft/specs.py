@@ -29,12 +29,37 @@ import control
 import numpy as np
 
 from ...errors import ParameterError
+from ...validation import check_real
 from .plants import as_tf, frequency_response
 
 
 def db(x):
     """20 log10 |x|."""
     return 20.0 * np.log10(np.abs(x))
+
+
+#: Largest M-contour magnitude mu (a peak of 120 dB): beyond it the spec constrains nothing.
+MU_MAX = 1e6
+
+
+def _band(band):
+    """A spec's frequency band (low, high), rad/s: 0 <= low < high, high may be infinite."""
+    try:
+        lo, hi = band
+    except (TypeError, ValueError):
+        raise ParameterError(f"band = {band!r}: give (low, high) in rad/s") from None
+    lo = check_real("band's low end", lo, "rad/s", 0.0)
+    if isinstance(hi, (bool, str)) or not (isinstance(hi, (int, float)) and (hi == math.inf or math.isfinite(hi))):
+        raise ParameterError(f"band's high end = {hi!r} rad/s: a number, or inf")
+    if not hi > lo:
+        raise ParameterError(f"band = {band!r} rad/s: the high end must be above the low end")
+
+
+def _bound(bound):
+    """A spec's bound given as a number: finite and positive (models and callables are checked at use)."""
+    if isinstance(bound, (control.TransferFunction, control.StateSpace)) or callable(bound):
+        return
+    check_real("bound", bound, "", 0.0, open_low=True)
 
 
 def stability_margins(mu):
@@ -57,8 +82,7 @@ def stability_margins(mu):
     >>> round(m["gain"], 4), round(m["gain_db"], 4), round(m["phase_deg"], 2)
     (1.9091, 5.6165, 54.07)
     """
-    if not mu > 0.5:
-        raise ParameterError(f"mu = {mu}: the M-contour needs mu > 0.5 for a margin")
+    mu = check_real("mu (the M-contour's magnitude)", mu, "", 0.5, MU_MAX, open_low=True)
     gain = 1.0 + 1.0 / mu
     c = 0.5 / mu ** 2 - 1.0
     phase = 180.0 - math.degrees(math.acos(max(-1.0, min(1.0, c))))
@@ -126,6 +150,7 @@ class RobustStability(Spec):
 
     def __post_init__(self):
         stability_margins(self.mu)
+        _band(self.band)
 
     def excess(self, lo, ratio, p_o, w):
         li, one = _per_plant(lo, ratio)
@@ -140,6 +165,10 @@ class OutputDisturbance(Spec):
     band: tuple = (0.0, math.inf)
     name: str = "output-disturbance"
 
+    def __post_init__(self):
+        _bound(self.bound)
+        _band(self.band)
+
     def excess(self, lo, ratio, p_o, w):
         _, one = _per_plant(lo, ratio)
         return (-db(one)).max(axis=-1) - db(_limit(self.bound, w))
@@ -153,6 +182,10 @@ class InputDisturbance(Spec):
     band: tuple = (0.0, math.inf)
     name: str = "input-disturbance"
 
+    def __post_init__(self):
+        _bound(self.bound)
+        _band(self.band)
+
     def excess(self, lo, ratio, p_o, w):
         _, one = _per_plant(lo, ratio)
         return (db(ratio * np.asarray(p_o)[..., None]) - db(one)).max(axis=-1) - db(_limit(self.bound, w))
@@ -165,6 +198,10 @@ class ControlEffort(Spec):
     bound: object
     band: tuple = (0.0, math.inf)
     name: str = "effort"
+
+    def __post_init__(self):
+        _bound(self.bound)
+        _band(self.band)
 
     def excess(self, lo, ratio, p_o, w):
         _, one = _per_plant(lo, ratio)
@@ -209,8 +246,7 @@ def damping_for_overshoot(overshoot):
     >>> round(damping_for_overshoot(0.02), 4)
     0.7797
     """
-    if not 0 < overshoot < 1:
-        raise ParameterError(f"overshoot {overshoot} must be a fraction in (0, 1)")
+    overshoot = check_real("overshoot", overshoot, "", 0.0, 1.0, open_low=True, open_high=True)
     lg = math.log(overshoot)
     return -lg / math.sqrt(math.pi ** 2 + lg ** 2)
 
@@ -245,8 +281,13 @@ def tracking_models(overshoot, settling_time, zero=None, lower_pole=None, lower_
     tuple of control.TransferFunction
         ``(T_RU, T_RL)``.
     """
-    if not settling_time > 0:
-        raise ParameterError("settling time must be positive")
+    settling_time = check_real("settling time", settling_time, "s", 0.0, 1e6, open_low=True)
+    settle_factor = check_real("settle factor", settle_factor, "", 0.0, 100.0, open_low=True)
+    if zero is not None:
+        zero = check_real("zero of T_RU", zero, "rad/s", 1e-6, 1e9)
+    if lower_pole is not None:
+        lower_pole = check_real("pole of T_RL", lower_pole, "rad/s", 1e-6, 1e9)
+    lower_extra = [check_real("further pole of T_RL", p, "rad/s", 1e-6, 1e9) for p in lower_extra]
     zeta = damping_for_overshoot(overshoot)
     sigma = settle_factor / settling_time
     wn = sigma / zeta
