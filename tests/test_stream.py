@@ -387,3 +387,72 @@ def test_pilot_values_beyond_the_controls_range_are_clipped_and_counted():
     assert (pilot.accepted, pilot.clipped) == (2, 1)
     assert sim.get("ap/qballx4/altitude-setpoint-m") == pytest.approx(1.0)
     pilot.close()
+
+
+_PILOT_CASES = {   # vehicle: (trim condition, JSBSim rate in Hz, the packet fields that hold the trim)
+    "B747RECOVER": (dict(airspeed=130.0, altitude=1000.0), 120.0),
+    "Aerosonde": (dict(airspeed=25.0, altitude=500.0), 120.0),
+    "FA18AAW": (dict(airspeed=190.0, altitude=3000.0), 1000.0),
+    "CH47": (dict(airspeed=20.0, altitude=300.0), 400.0),
+    "QballX4": (None, 400.0),
+}
+
+
+@pytest.fixture(scope="module")
+def pilot_trims():
+    from afcs.model import load, trim
+    from afcs.model.trim import Condition
+
+    return {v: trim(load(v), Condition(**c)) for v, (c, _) in _PILOT_CASES.items() if c}
+
+
+def _fly_packet(vehicle, trims, packet, duration):
+    """Body rates (p, q, r, rad/s) after `duration` s of one FlightGear packet on the pilot map."""
+    from afcs.sim import Simulation
+    from afcs.stream import PilotInput, encode_ctrls
+
+    cond, rate = _PILOT_CASES[vehicle]
+    if vehicle == "QballX4":
+        sim, _ = hover_simulation(1.0)
+    else:
+        sim = Simulation(vehicle, dt=1.0 / rate)
+        sim.set_trim(trims[vehicle])
+    pilot = PilotInput(vehicle, 0, fg_host="127.0.0.1").attach(sim)
+    tx = _sender()
+    # levers where the trim has them, so that only the axis under test moves
+    throttle = [0.5] * 4
+    if vehicle == "QballX4":
+        throttle = [1.0 / 5.0]                        # 1 m altitude set point
+    elif vehicle == "CH47":
+        throttle = [trims[vehicle].inputs["fcs/ch47/collective-cm"] / 0.218]
+    else:
+        for prop in ("fcs/throttle-cmd-norm", "fcs/throttle-cmd-norm[1]"):
+            if prop in trims[vehicle].inputs:
+                throttle = [trims[vehicle].inputs[prop]] * 4
+    tx.sendto(encode_ctrls({"throttle": throttle, **packet}), ("127.0.0.1", pilot.port))
+    time.sleep(0.05)
+    res = sim.run(duration)
+    pilot.close()
+    tx.close()
+    assert pilot.accepted == 1
+    last = res.timeseries.iloc[-1]
+    return last["p"], last["q"], last["r"]
+
+
+@pytest.mark.parametrize("vehicle", sorted(_PILOT_CASES))
+def test_each_pilot_map_pitches_rolls_and_yaws_the_way_the_stick_and_pedals_go(vehicle, pilot_trims):
+    """FlightGear's conventions on every mapped vehicle: stick pushed (elevator +), the nose pitches
+    down; stick right, it rolls right; right pedal, it yaws right. Two packets either side of centre,
+    compared, so that the trim's own inputs do not matter. The rates are read early on the aeroplanes
+    (0.15 s), where the surfaces' own moments act: the Aerosonde's rudder rolls it so hard (B&M's
+    C_l,delta_r) that the roll turns it the other way within 0.6 s."""
+    from afcs.stream.pilot import PILOT_MAPS
+
+    fields = {f for _, f, *_ in PILOT_MAPS[vehicle]}
+    duration = 0.6 if vehicle in ("CH47", "QballX4") else 0.15
+    for field, axis, sign in (("elevator", 1, -1), ("aileron", 0, +1), ("rudder", 2, +1)):
+        if field not in fields:
+            continue
+        plus = _fly_packet(vehicle, pilot_trims, {field: 0.3}, duration)[axis]
+        minus = _fly_packet(vehicle, pilot_trims, {field: -0.3}, duration)[axis]
+        assert sign * (plus - minus) > 1e-3, (field, plus, minus)     # rad/s, deterministic runs

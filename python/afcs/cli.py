@@ -168,7 +168,7 @@ def cmd_run(args):
     try:
         with stream as streams:
             result = scenario.run(progress=progress, **values)
-    except Exception as exc:
+    except BaseException as exc:
         _write_partial(scenario, values, exc, out)
         raise
     finally:
@@ -192,6 +192,9 @@ def cmd_fly(args):
     from .stream import PilotInput, parse_address, streaming
 
     scenario = get_scenario(args.scenario)
+    if not scenario.vehicle:
+        raise _Usage(f"{scenario.name} runs no JSBSim vehicle (it is a pure Python experiment): "
+                     f"nothing to fly; use afcs run {scenario.name}")
     values = _parse_params(scenario, args.param)
     out = _output_dir(args.out, Path("out") / f"fly-{scenario.name}")
     host, port = parse_address(args.fg)
@@ -207,12 +210,15 @@ def cmd_fly(args):
     try:
         with streaming(host, port, args.fg_version, args.fg_rate, realtime=True):
             result = scenario.run(**values)
+    except BaseException as exc:      # Ctrl-C ends a piloted session: keep what it flew
+        _write_partial(scenario, values, exc, out)
+        raise
     finally:
         Simulation.observers.remove(take_controls)
         pilot.close()
-    print(f"controls: {pilot.accepted} packets used, {pilot.rejected} malformed or of another version, "
-          f"{pilot.foreign} from other hosts, {pilot.clipped} clipped to the controls' range",
-          file=sys.stderr)
+        print(f"controls: {pilot.accepted} packets used ({pilot.rate_hz:g} Hz), {pilot.rejected} malformed "
+              f"or of another version, {pilot.foreign} from other hosts, {pilot.clipped} clipped to the "
+              f"controls' range", file=sys.stderr)
     _write_result(scenario, result, out)
     _print_verdicts(result, out)
     return 0
@@ -766,6 +772,9 @@ def main(argv=None):
     except AfcsError as exc:
         print(f"afcs: {exc}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt:
+        print("afcs: interrupted", file=sys.stderr)
+        return 130
     except Exception as exc:  # a defect of ours: one line, and the whole traceback in a file
         import tempfile
         import traceback

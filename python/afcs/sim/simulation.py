@@ -38,6 +38,10 @@ os.environ.setdefault("JSBSIM_DEBUG", "0")
 import jsbsim  # noqa: E402
 
 
+#: Recording rate of a run unless told otherwise, Hz (the nearest whole divisor of the JSBSim rate).
+DEFAULT_RECORD_HZ = 50.0
+
+
 @dataclass
 class Event:
     """A scheduled change: at time `t`, write the values in `set`.
@@ -364,13 +368,14 @@ class Simulation:
         Raises
         ------
         afcs.AfcsError
-            If the law's period is not a whole number of JSBSim steps.
+            If the law's period is not a whole number of JSBSim steps (and it is not
+            ``rate_free``).
         afcs.UnknownNameError
             If it measures or commands an unknown signal.
         afcs.ParameterError
             If `sensors` has no sensor for a signal the law measures.
         """
-        div = self._divisor(law.rate_hz, f"law {type(law).__name__}")
+        div = self._law_divisor(law)
         if sensors is not None:
             lost = sensors.missing(law.measures)
             if lost:
@@ -434,7 +439,18 @@ class Simulation:
         """Remove all termination conditions, the defaults included."""
         self._conditions = []
 
-    def _divisor(self, rate_hz, what):
+    def _law_divisor(self, law):
+        """Steps between two calls of `law`. A law with ``rate_free = True`` (no dynamics tied to its
+        rate: a pilot's stream) runs at the whole divisor of the JSBSim rate nearest its ``rate_hz``,
+        which is set to that rate; any other must ask for a divisor."""
+        what = f"law {type(law).__name__}"
+        if not getattr(law, "rate_free", False):
+            return self._divisor(law.rate_hz, what)
+        n = self._divisor(law.rate_hz, what, nearest=True)
+        law.rate_hz = 1.0 / (n * self.dt)
+        return n
+
+    def _divisor(self, rate_hz, what, nearest=False):
         try:
             ok = float(rate_hz) > 0.0 and math.isfinite(float(rate_hz))
         except (TypeError, ValueError):
@@ -443,10 +459,13 @@ class Simulation:
             raise AfcsError(f"{what}: rate {rate_hz!r} Hz must be a positive, finite number")
         steps = 1.0 / (rate_hz * self.dt)
         n = round(steps)
+        if nearest:
+            return max(1, n)
         if n < 1 or abs(steps - n) > 1e-6 * steps:
+            fits = sorted({1.0 / (k * self.dt) for k in (math.floor(steps), math.ceil(steps)) if k >= 1})
             raise AfcsError(
                 f"{what}: rate {rate_hz:g} Hz is not the JSBSim rate {1 / self.dt:g} Hz "
-                f"divided by a whole number")
+                f"divided by a whole number (nearest that fit: {', '.join(f'{r:g} Hz' for r in fits)})")
         return n
 
     # -- vehicle data in SI --------------------------------------------------
@@ -502,7 +521,7 @@ class Simulation:
         for law, _, meas, _, sensors in self._laws:
             law.reset(f.get_sim_time(), self._first_measurements(meas, sensors))
 
-    def run(self, duration, record_hz=50.0, progress=None, raise_on_stop=False):
+    def run(self, duration, record_hz=None, progress=None, raise_on_stop=False):
         """Run for `duration` seconds, or until a termination condition stops it.
 
         Parameters
@@ -510,7 +529,8 @@ class Simulation:
         duration : float
             Length of the run, s.
         record_hz : float, optional
-            Recording rate, Hz (a whole divisor of the JSBSim rate).
+            Recording rate, Hz: a whole divisor of the JSBSim rate. Default:
+            the divisor nearest 50 Hz (60 Hz on a 120 Hz vehicle).
         progress : callable, optional
             Called as ``progress(t, duration)`` about a hundred times.
         raise_on_stop : bool, optional
@@ -530,7 +550,8 @@ class Simulation:
         """
         if not (duration > 0 and math.isfinite(duration)):
             raise AfcsError(f"duration must be a positive number of seconds, got {duration!r}")
-        rec_div = self._divisor(record_hz, "recording")
+        rec_div = self._divisor(DEFAULT_RECORD_HZ if record_hz is None else record_hz, "recording",
+                                nearest=record_hz is None)
         self.initialize()
         if not getattr(self, "_observed", False):
             self._observed = True

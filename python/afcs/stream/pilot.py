@@ -22,10 +22,13 @@ from .flightgear import StreamError
 
 #: vehicle -> [(signal or property it writes, ctrls field, array index or None, scale, offset)].
 #: FlightGear's conventions: aileron +1 right, elevator +1 pushed forward (nose down),
-#: rudder +1 right, throttles and flaps 0..1.
+#: rudder +1 right pedal (nose right), throttles and flaps 0..1. JSBSim's rudder command is
+#: positive trailing edge left (nose left), hence the negative scales on the rudders.
+#: tests/test_stream.py flies each map: push, right stick and right pedal pitch the nose down,
+#: roll right and yaw right.
 PILOT_MAPS = {
     "B747RECOVER": [("elevator_cmd", "elevator", None, 1.0, 0.0), ("aileron_cmd", "aileron", None, 1.0, 0.0),
-                    ("rudder_cmd", "rudder", None, 1.0, 0.0),
+                    ("rudder_cmd", "rudder", None, -1.0, 0.0),
                     *[(f"throttle{n}", "throttle", n - 1, 1.0, 0.0) for n in range(1, 5)],
                     ("flap_cmd", "flaps", None, math.radians(30.0), 0.0)],
     # stick travel of systems/CH47-controls.xml: longitudinal and lateral +-13 cm (aft positive),
@@ -38,6 +41,17 @@ PILOT_MAPS = {
                 ("ap/qballx4/phi-setpoint-rad", "aileron", None, 0.3, 0.0),
                 ("ap/qballx4/theta-setpoint-rad", "elevator", None, -0.3, 0.0),
                 ("ap/qballx4/altitude-setpoint-m", "throttle", 0, 5.0, 0.0)],
+    # normalised surfaces of systems/Aerosonde-controls.xml (elevator +1 trailing edge down)
+    "Aerosonde": [("fcs/elevator-cmd-norm", "elevator", None, 1.0, 0.0),
+                  ("fcs/aileron-cmd-norm", "aileron", None, 1.0, 0.0),
+                  ("fcs/rudder-cmd-norm", "rudder", None, -1.0, 0.0),
+                  ("fcs/throttle-cmd-norm", "throttle", 0, 1.0, 0.0)],
+    # surfaces in rad (systems/FA18AAW-controls.xml): full pull is the stabilator's 24 deg nose-up
+    # stop (its 10.5 deg nose-down stop clips a full push), aileron +-24 deg, rudder +-30 deg
+    "FA18AAW": [("fcs/stabilator-cmd-rad", "elevator", None, 0.41887902, 0.0),
+                ("fcs/aileron-cmd-rad", "aileron", None, 0.41887902, 0.0),
+                ("fcs/rudder-cmd-rad", "rudder", None, -0.52359878, 0.0),
+                ("fcs/throttle-cmd-norm", "throttle", 0, 1.0, 0.0)],
 }
 
 
@@ -61,7 +75,10 @@ class PilotInput(Law):
     listen : str
         Address to bind; 127.0.0.1 by default.
     rate_hz : float
-        How often the socket is read and the inputs written.
+        How often the socket is read and the inputs written, Hz. The law
+        is ``rate_free``: on a vehicle whose JSBSim rate it does not divide
+        (the B747RECOVER's 120 Hz for the default 50 Hz), it runs at the
+        nearest rate that does (60 Hz there), and `rate_hz` says which.
 
     Attributes
     ----------
@@ -73,6 +90,9 @@ class PilotInput(Law):
         (:data:`FIELD_RANGES`), used clipped to it: a stick at 1e6 is a
         stick at its stop, not a command that flips the vehicle.
     """
+
+    #: No dynamics tied to the rate: the simulation may run it at the nearest whole divisor of its rate.
+    rate_free = True
 
     def __init__(self, vehicle, port, fg_host="127.0.0.1", listen="127.0.0.1", rate_hz=50.0):
         if vehicle not in PILOT_MAPS:
@@ -92,7 +112,7 @@ class PilotInput(Law):
             raise StreamError(f"cannot listen for controls on {listen}:{port}: {exc}") from None
         self.sock.setblocking(False)
         self.port = self.sock.getsockname()[1]
-        self.rate_hz = rate_hz
+        self.rate_hz = float(rate_hz)
         self.received = self.accepted = self.rejected = self.foreign = self.clipped = 0
         self.latest = None
         self._ranges = [FIELD_RANGES[f] for _, f, _, _, _ in self.map if f is not None]
