@@ -13,7 +13,7 @@
 -->
 <runscript name="B747RECOVER Flight 1862 engine separation">
   <description>Flight 1862: separation of engines 3 and 4 at t = 10 s, fixed recovery controls at 12 s.
-    Run: jsbsim --root=. --script=scripts/B747RECOVER_flight1862.xml</description>
+    Run: .venv/bin/jsbsim --root=. --script=scripts/B747RECOVER_flight1862.xml --simulation-rate=120</description>
   <use aircraft="B747RECOVER" initialize="climb6500"/>
   <run start="0.0" end="60.0" dt="0.008333333333333333">
     <property value="240968"> inertia/fuel-lbs </property>
@@ -29,6 +29,11 @@
       <set name="failures/hydraulics[3]/lost" value="1"/>
       <set name="failures/hydraulics[4]/lost" value="1"/>
       <set name="failures/wing-right/leading-edge-damage" value="1"/>
+    </event>
+    <!-- a step later: the mass properties are those of the aircraft without the engines (a notify
+         in the event itself prints the values of the step before the change) -->
+    <event name="after the separation">
+      <condition> simulation/sim-time-sec ge 10.05 </condition>
       <notify>
         <property caption="weight (lb)">inertia/weight-lbs</property>
         <property caption="CG y (in)">inertia/cg-y-in</property>

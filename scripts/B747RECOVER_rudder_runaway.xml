@@ -9,7 +9,7 @@
 -->
 <runscript name="B747RECOVER upper rudder runaway">
   <description>Upper rudder runaway to the blow-down limit at t = 10 s, hands off.
-    Run: jsbsim --root=. --script=scripts/B747RECOVER_rudder_runaway.xml</description>
+    Run: .venv/bin/jsbsim --root=. --script=scripts/B747RECOVER_rudder_runaway.xml --simulation-rate=120</description>
   <use aircraft="B747RECOVER" initialize="cruise10000"/>
   <run start="0.0" end="40.0" dt="0.008333333333333333">
     <property value="150000"> inertia/fuel-lbs </property>

@@ -11,7 +11,7 @@
 -->
 <runscript name="FA18AAW trailing-edge flap pulse">
   <description>Flap pulse at t = 5 s, the wing-fold accelerometers ring.
-    Run: jsbsim --root=. --script=scripts/FA18AAW_flap_pulse.xml</description>
+    Run: .venv/bin/jsbsim --root=. --script=scripts/FA18AAW_flap_pulse.xml --simulation-rate=1000</description>
   <use aircraft="FA18AAW" initialize="cruise15000"/>
   <run start="0.0" end="10.0" dt="0.001">
     <property value="-0.0715751157331246"> fcs/stabilator-cmd-rad </property>

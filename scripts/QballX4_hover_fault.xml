@@ -9,7 +9,7 @@
 -->
 <runscript name="Qball-X4 hover with a rotor 4 fault">
   <description>Take-off, 1 m hover, 25 % loss of rotor 4 at t = 10 s.
-    Run: jsbsim --root=. --script=scripts/QballX4_hover_fault.xml</description>
+    Run: .venv/bin/jsbsim --root=. --script=scripts/QballX4_hover_fault.xml --simulation-rate=400</description>
   <use aircraft="QballX4" initialize="QballX4-ground"/>
 
   <run start="0.0" end="20.0" dt="0.0025">

@@ -1,15 +1,37 @@
-"""The JSBSim script runs with the plain CLI and the on-board stabiliser flies."""
+"""The JSBSim scripts run with the plain CLI at their own rate and do what they say.
+
+The ``jsbsim`` program of the jsbsim wheel (1.3.3) steps at 120 Hz unless given
+``--simulation-rate``, whatever the script's ``<run dt=...>``: every command that
+runs a script says its rate, and the tests run those commands.
+"""
 
 import csv
+import re
 import subprocess
+import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+SCRIPTS = sorted(p.stem for p in (REPO / "scripts").glob("*.xml"))
+
+
+def _rate(name):
+    """The script's own rate, Hz (1 / its <run dt>)."""
+    dt = float(ET.parse(REPO / "scripts" / f"{name}.xml").getroot().find("run").get("dt"))
+    return round(1.0 / dt, 6)
+
+
+def _command(name, jsbsim_cli, tmp_path):
+    return [jsbsim_cli, "--root=.", f"--script=scripts/{name}.xml", f"--simulation-rate={_rate(name):g}",
+            f"--outputpath={tmp_path}"]
 
 
 def test_hover_fault_script_runs_with_plain_jsbsim(tmp_path, repo, jsbsim_cli):
     # the plain command of the README, with the output sent to a scratch folder
-    p = subprocess.run([jsbsim_cli, "--root=.", "--script=scripts/QballX4_hover_fault.xml",
-                        f"--outputpath={tmp_path}"], cwd=repo, capture_output=True, text=True, timeout=300)
+    p = subprocess.run(_command("QballX4_hover_fault", jsbsim_cli, tmp_path), cwd=repo, capture_output=True,
+                       text=True, timeout=300)
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
     rows = list(csv.DictReader(open(tmp_path / "QballX4_hover_fault.csv")))
     col = {k.rsplit("/fdm/jsbsim/", 1)[-1]: k for k in rows[0]}
@@ -28,10 +50,13 @@ def test_hover_fault_script_runs_with_plain_jsbsim(tmp_path, repo, jsbsim_cli):
     assert thrust4 == pytest.approx(thrust1, rel=0.15)  # rotor 4 is driven harder to make up
 
 
+_stdout = {}
+
+
 def _run_script(name, tmp_path, repo, jsbsim_cli):
-    p = subprocess.run([jsbsim_cli, "--root=.", f"--script=scripts/{name}.xml", f"--outputpath={tmp_path}"],
-                       cwd=repo, capture_output=True, text=True, timeout=300)
+    p = subprocess.run(_command(name, jsbsim_cli, tmp_path), cwd=repo, capture_output=True, text=True, timeout=300)
     assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    _stdout[name] = p.stdout.replace("\0", "")
     rows = list(csv.DictReader(open(tmp_path / f"{name}.csv")))
     col = {k.rsplit("/fdm/jsbsim/", 1)[-1]: k for k in rows[0]}
     return {k: [float(r[c]) for r in rows] for k, c in col.items()}
@@ -39,6 +64,12 @@ def _run_script(name, tmp_path, repo, jsbsim_cli):
 
 def test_flight1862_script_separates_the_engines(tmp_path, repo, jsbsim_cli):
     d = _run_script("B747RECOVER_flight1862", tmp_path, repo, jsbsim_cli)
+    # what it prints after the separation is the aircraft without the engines (it printed 725,000 lb
+    # and 0 in, the values of the step before)
+    notice = _stdout["B747RECOVER_flight1862"].split("after the separation (Event")[-1]
+    weight = float(re.search(r"weight \(lb\) = ([0-9.e+-]+)", notice).group(1))
+    cg_y = float(re.search(r"CG y \(in\) = ([0-9.e+-]+)", notice).group(1))
+    assert weight == pytest.approx(700000.0) and cg_y < -15.0
     t, h, w = d["Time"], d["position/h-sl-ft"], d["inertia/weight-lbs"]
     before = [k for k, tt in enumerate(t) if tt < 9.9]
     after = [k for k, tt in enumerate(t) if tt > 10.5]
@@ -71,7 +102,13 @@ def test_fa18_flap_pulse_script_rings_the_first_wing_bending(tmp_path, repo, jsb
     # pitch rate, so the first steps move alpha by 1e-6 rad: eta ~ 1e-5 ft, against 0.03 ft after the pulse)
     assert np.ptp(h[t < 5.0]) < 0.1
     assert np.max(np.abs(eta[t < 5.0])) < 1e-4
-    assert max(d["fcs/tef-sym-pos-rad"]) == pytest.approx(0.0314159, rel=1e-4)   # 18 deg/s for 0.1 s
+    # 18 deg/s for 0.1 s: the slope is the rate limit; the peak is 0.1 s of it, to the one step
+    # (1 ms) by which the script's clock, a sum of steps, may trigger an event early or late
+    tef = np.array(d["fcs/tef-sym-pos-rad"])
+    ramp = (t > 5.004) & (t < 5.096)
+    slope = np.polyfit(t[ramp], tef[ramp], 1)[0]
+    assert slope == pytest.approx(np.radians(18.0), rel=1e-6)
+    assert tef.max() == pytest.approx(np.radians(18.0) * 0.1, abs=np.radians(18.0) / _rate("FA18AAW_flap_pulse"))
     # after the pulse mode 1 rings at Table 4's 5.9246 Hz, decaying with its 4.53 % damping: a damped
     # sine on a slow trend (the pulse also moves alpha, short period 0.3 Hz) fitted to eta_1
     from scipy.optimize import curve_fit
@@ -84,8 +121,9 @@ def test_fa18_flap_pulse_script_rings_the_first_wing_bending(tmp_path, repo, jsb
 
     p, _ = curve_fit(ring, tt, x, p0=[2 * np.std(x), 1.7, 37.2, 0.0, 0.0, 0.0, 0.0])
     sigma, omega = p[1], p[2]
-    assert omega / (2 * np.pi) == pytest.approx(5.9246, rel=0.01)          # measured 5.877 Hz
-    assert sigma / np.hypot(sigma, omega) == pytest.approx(0.045311, rel=0.05)   # measured 4.38 %
+    # measured at the script's 1 kHz: 5.924 Hz, 4.48 % (at the 120 Hz the jsbsim program defaults to: 5.877 Hz, 4.38 %)
+    assert omega / (2 * np.pi) == pytest.approx(5.9246, rel=0.002)
+    assert sigma / np.hypot(sigma, omega) == pytest.approx(0.045311, rel=0.02)
 
 
 def test_every_failure_a_script_or_an_initialisation_file_sets_is_in_its_declared_range(repo):
@@ -116,3 +154,26 @@ def test_every_failure_a_script_or_an_initialisation_file_sets_is_in_its_declare
             assert math.isfinite(v) and ch.min <= v <= ch.max, f"{where}: {name} = {v} outside [{ch.min}, {ch.max}]"
             checked += 1
     assert checked >= 7                     # the Flight 1862, rudder runaway and hover fault scripts' failures
+
+
+@pytest.mark.parametrize("name", SCRIPTS)
+def test_every_script_command_written_anywhere_gives_the_script_its_own_rate(name):
+    """README, docs and the script's own description: each command that runs it says --simulation-rate."""
+    texts = {p: p.read_text() for p in [REPO / "README.md", *(REPO / "docs").rglob("*.md"),
+                                        REPO / "scripts" / f"{name}.xml"]}
+    found = 0
+    for path, text in texts.items():
+        for line in text.splitlines():
+            if f"--script=scripts/{name}.xml" not in line:
+                continue
+            found += 1
+            m = re.search(r"--simulation-rate=([0-9.]+)", line)
+            assert m and float(m.group(1)) == pytest.approx(_rate(name)), (path.name, line.strip())
+    assert found >= 2, f"{name}: its command is in its description and in the docs"
+
+
+def test_the_script_rate_is_the_rate_it_runs_at(tmp_path, repo, jsbsim_cli):
+    """The flap pulse at its 1 kHz: the 200 Hz output is every fifth step (at 120 Hz it was every step)."""
+    d = _run_script("FA18AAW_flap_pulse", tmp_path, repo, jsbsim_cli)
+    steps = {round(b - a, 9) for a, b in zip(d["Time"][:50], d["Time"][1:50])}
+    assert steps == {0.005}
