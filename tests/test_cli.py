@@ -44,7 +44,8 @@ def test_run_writes_results_and_json(tmp_path):
 
 
 def test_strict_fails_on_a_failed_criterion(tmp_path):
-    args = ["run", "qballx4-square", "-p", "side=3", "-p", "leg_time=1", "--out", str(tmp_path), "--no-progress"]
+    args = ["run", "qballx4-square", "-p", "side=3", "-p", "leg_time=1", "--out", str(tmp_path), "--no-progress",
+            "--force"]        # the second run replaces the first
     p = afcs(*args, "--strict")
     assert p.returncode == 1, p.stdout + p.stderr
     assert "FAIL" in p.stdout

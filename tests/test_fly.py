@@ -16,8 +16,8 @@ import pytest
 from afcs.scenarios import SCENARIOS
 from afcs.stream import encode_ctrls
 
-#: One scenario per vehicle in make test; the others in make test-long.
-QUICK = {"qballx4-square", "recover-flight1862", "ch47-cable-failure", "uav-qft-lateral", "gust-ortfir"}
+#: The README's piloted example, a quadrotor and the coupled run in make test; the others in make test-long.
+QUICK = {"qballx4-square", "recover-flight1862", "ch47-cable-failure"}
 FLYABLE = sorted(n for n in SCENARIOS if SCENARIOS[n].vehicle)
 
 

@@ -73,6 +73,52 @@ def _output_dir(arg, default):
     return out
 
 
+#: Files that mark a folder as holding a run's results.
+_RUN_FILES = ("metrics.json", "timeseries.csv")
+
+
+def _held_runs(folder):
+    """The result files of earlier runs in `folder` or its sub-folders one level down (make demo's)."""
+    return [p for pattern in ("*", "*/*") for p in sorted(folder.glob(pattern))
+            if p.is_file() and (p.name in _RUN_FILES or p.name.startswith("timeseries-")
+                                or p.suffix in (".png", ".html"))]
+
+
+def _run_dir(arg, parent, force=False):
+    """Where a run writes: ``--out DIR`` if given (refused if it holds an earlier run, unless
+    `force`), else a new stamped folder under `parent` (``out/NAME/20261220-143001``) with
+    ``parent/latest`` pointing at it. No run overwrites another silently."""
+    if arg is not None:
+        out = Path(arg) if str(arg).strip() else None
+        held = _held_runs(out) if out is not None and out.is_dir() else []
+        if held and not force:
+            raise _Usage(f"--out {out}: holds an earlier run ({', '.join(str(h) for h in held[:3])}); "
+                         f"give another folder, or --force to replace it")
+        out = _output_dir(arg, None)
+        for old in held:               # --force: the earlier results go, so none is mixed with the new
+            old.unlink()
+        return out
+    import time
+
+    parent = Path(parent)
+    stamp = time.strftime("%Y%m%d-%H%M%S")
+    name, k = stamp, 1
+    while (parent / name).exists():
+        k += 1
+        name = f"{stamp}-{k}"
+    out = _output_dir(str(parent / name), None)
+    latest = parent / "latest"
+    tmp = parent / f".latest-{os.getpid()}"
+    try:
+        if tmp.is_symlink() or tmp.exists():
+            tmp.unlink()
+        tmp.symlink_to(name, target_is_directory=True)
+        os.replace(tmp, latest)
+    except OSError:                     # no symlinks here: name the newest in a file
+        (parent / "LATEST").write_text(name + "\n")
+    return out
+
+
 class _Parser(argparse.ArgumentParser):
     def error(self, message):
         raise _Usage(message)
@@ -155,7 +201,7 @@ def cmd_run(args):
     values = _parse_params(scenario, args.param)
     if args.realtime and not args.fg:
         raise _Usage("--realtime paces a FlightGear stream: give --fg HOST:PORT too")
-    out = _output_dir(args.out, Path("out") / scenario.name)
+    out = _run_dir(args.out, Path("out") / scenario.name, args.force)
     progress = _Progress(enabled=not args.no_progress)
     import contextlib
 
@@ -196,7 +242,7 @@ def cmd_fly(args):
         raise _Usage(f"{scenario.name} runs no JSBSim vehicle (it is a pure Python experiment): "
                      f"nothing to fly; use afcs run {scenario.name}")
     values = _parse_params(scenario, args.param)
-    out = _output_dir(args.out, Path("out") / f"fly-{scenario.name}")
+    out = _run_dir(args.out, Path("out") / f"fly-{scenario.name}", args.force)
     host, port = parse_address(args.fg)
     pilot = PilotInput(scenario.vehicle, args.ctrls, fg_host=host, listen=args.listen)
 
@@ -207,6 +253,16 @@ def cmd_fly(args):
     # a coupled run (the CH-47 with its load): the pilot flies the helicopter
     take_controls.coupled = lambda pair: pair.add_law(pilot)
     Simulation.observers.append(take_controls)
+    import signal
+
+    def ctrl_c(signum, frame):
+        # once flying, the pilot's next step ends the session (a KeyboardInterrupt raised inside
+        # CasADi's evaluation of the slings was swallowed there); before it, or a second time, at once
+        if not pilot.started or pilot.interrupted:
+            raise KeyboardInterrupt
+        pilot.interrupted = True
+
+    previous = signal.signal(signal.SIGINT, ctrl_c)
     try:
         with streaming(host, port, args.fg_version, args.fg_rate, realtime=True):
             result = scenario.run(**values)
@@ -214,6 +270,7 @@ def cmd_fly(args):
         _write_partial(scenario, values, exc, out)
         raise
     finally:
+        signal.signal(signal.SIGINT, previous)
         Simulation.observers.remove(take_controls)
         pilot.close()
         print(f"controls: {pilot.accepted} packets used ({pilot.rate_hz:g} Hz), {pilot.rejected} malformed "
@@ -232,9 +289,14 @@ def _write_result(scenario, result, out):
     (out / "metrics.json").write_text(json.dumps(_jsonable(result.to_dict()), indent=2) + "\n")
     import matplotlib.pyplot as plt
 
+    from .assess.report import write_report
+
+    written = []
     for name, fig in scenario.figures(result).items():
         fig.savefig(out / f"{name}.png", dpi=110)
         plt.close(fig)
+        written.append(f"{name}.png")
+    write_report(out, result, scenario, written)
 
 
 def _write_partial(scenario, values, exc, out):
@@ -280,7 +342,7 @@ def _print_verdicts(result, out):
         print(f"  {key:<26} {_fmt(val)}")
     for v in result.verdicts:
         print(f"  {v}")
-    print(f"  -> {'PASS' if result.passed else 'FAIL'}; results in {out}/")
+    print(f"  -> {'PASS' if result.passed else 'FAIL'}; results in {out}/ (the page: {out}/report.html)")
 
 
 def cmd_campaign(args):
@@ -569,12 +631,71 @@ def cmd_linearize(args):
     return 0
 
 
+def cmd_compare(args):
+    """Runs side by side: parameters that differ, metrics, verdicts, and overlaid time histories."""
+    from .assess.compare import compare_runs
+    from .plots.compare import overlay_plot
+
+    labels = [x.strip() for x in args.labels.split(",")] if args.labels else None
+    comp = compare_runs(args.runs, labels)
+    if args.signals:
+        signals = [x.strip() for x in args.signals.split(",")]
+        missing = [s for s in signals if s not in comp.common_signals]
+        if missing or not all(signals):
+            raise _Usage(f"--signals: {', '.join(missing) or 'an empty name'} not recorded by every run; "
+                         f"common: {', '.join(comp.common_signals[:30])}")
+    else:
+        signals = comp.common_signals[:DEFAULT_COMPARE_SIGNALS]
+    units = _signal_units(comp.runs[0].summary.get("scenario", ""))
+    out = _run_dir(args.out, Path("out") / "compare", args.force)
+    if signals:
+        import matplotlib.pyplot as plt
+
+        fig = overlay_plot(comp, signals, units)
+        fig.savefig(out / "compare.png", dpi=110)
+        plt.close(fig)
+    (out / "comparison.json").write_text(json.dumps(_jsonable(comp.to_dict()), indent=2, default=str) + "\n")
+    if args.json:
+        print(json.dumps(_jsonable(comp.to_dict()), indent=2, default=str))
+        return 0
+    width = max([12] + [len(r.label) for r in comp.runs])
+    head = "".join(f"{r.label:>{width + 2}}" for r in comp.runs)
+    def table(title, df, fmt):
+        if not len(df):
+            return
+        name_w = max(len(n) for n in df.index) + 2
+        print(f"\n{title}\n{'':<{name_w}}{head}")
+        for name, row in df.iterrows():
+            print(f"{name:<{name_w}}" + "".join(f"{fmt(v):>{width + 2}}" for v in row))
+    print("runs: " + ", ".join(f"{r.label} ({r.folder})" for r in comp.runs))
+    table("parameters that differ", comp.parameters, lambda v: f"{v}")
+    table("metrics (units in the names)", comp.metrics, lambda v: "-" if v != v else f"{v:.4g}")
+    table("verdicts", comp.verdicts, lambda v: v or "-")
+    print("\nstopped: " + "; ".join(f"{k}: {v}" for k, v in comp.reasons.items()))
+    print(f"overlaid time histories of {', '.join(signals) or 'no common signal'}: {out}/compare.png")
+    return 0
+
+
+#: Signals overlaid by afcs compare unless --signals names them.
+DEFAULT_COMPARE_SIGNALS = 8
+
+
+def _signal_units(scenario_name):
+    """Signal -> SI unit for the vehicle the scenario flies ({} if unknown)."""
+    from .scenarios import SCENARIOS
+    from .vehicles import get_vehicle
+
+    if scenario_name not in SCENARIOS or not SCENARIOS[scenario_name].vehicle:
+        return {}
+    return {n: s.unit for n, s in get_vehicle(SCENARIOS[scenario_name].vehicle).all_signals.items()}
+
+
 def cmd_demo(args):
     """The main job: the square fault-free and with the 18 % thrust loss, compared."""
     from .scenarios import get_scenario
 
     scenario = get_scenario("qballx4-square")
-    base = _output_dir(args.out, "out/demo")
+    base = _run_dir(args.out, "out/demo", args.force)
     rows = []
     for loss in (0.0, 0.18):
         progress = _Progress()
@@ -585,7 +706,20 @@ def cmd_demo(args):
         out = base / f"loss-{loss:.2f}"
         _write_result(scenario, result, out)
         rows.append((loss, result, out))
-    print("Qball-X4, 1 m square (book ch. 5 section 4.1), baseline cascaded PID\n")
+    from .assess.compare import compare_runs
+    from .plots.compare import overlay_plot
+
+    import matplotlib.pyplot as plt
+
+    comp = compare_runs([out for _, _, out in rows], [f"{100 * loss:.0f} % thrust loss" for loss, _, _ in rows])
+    fault_t = rows[1][1].parameters["fault_time"]
+    fig = overlay_plot(comp, ["x", "y", "z", "phi", "theta", "rotor1.pwm"], _signal_units(scenario.name),
+                       title=f"Qball-X4 square: fault-free against 18 % of total thrust lost at t = {fault_t:g} s",
+                       events=[(fault_t, "18 % thrust lost (18 % run)")])
+    fig.savefig(base / "compare.png", dpi=110)
+    plt.close(fig)
+    print("Qball-X4, 1 m square (book ch. 5 section 4.1), baseline cascaded PID; "
+          f"the fault: {100 * rows[1][0]:.0f} % of total thrust lost at t = {fault_t:g} s\n")
     print(f"{'thrust loss':>12} {'RMS error':>10} {'horiz.':>8} {'vert.':>8} {'max err':>8} "
           f"{'min h':>7}  verdict  results")
     for loss, r, out in rows:
@@ -593,6 +727,7 @@ def cmd_demo(args):
         print(f"{100 * loss:>11.0f}% {100 * m['rms_error_m']:>8.1f}cm {100 * m['rms_error_horizontal_m']:>6.1f}cm "
               f"{100 * m['rms_error_vertical_m']:>6.1f}cm {100 * m['max_error_m']:>6.1f}cm {m['min_height_m']:>6.2f}m"
               f"  {'PASS' if r.passed else 'FAIL':<7}  {out}/")
+    print(f"\nboth runs overlaid: {base}/compare.png; each run's page: report.html in its folder")
     return 0 if all(r.passed for _, r, _ in rows) else 1
 
 
@@ -647,7 +782,9 @@ def build_parser():
     s = sub.add_parser("run", help="run a scenario")
     s.add_argument("scenario")
     s.add_argument("-p", "--param", action="append", metavar="NAME=VALUE", help="scenario parameter")
-    s.add_argument("--out", metavar="DIR", help="output folder (default out/SCENARIO)")
+    s.add_argument("--out", metavar="DIR",
+                   help="results folder (default: a new out/SCENARIO/STAMP, with out/SCENARIO/latest pointing at it)")
+    s.add_argument("--force", action="store_true", help="replace the results in an --out folder that holds some")
     s.add_argument("--json", action="store_true", help="print metrics and verdicts as JSON")
     s.add_argument("--strict", action="store_true", help="exit 1 when a criterion fails")
     s.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -666,8 +803,18 @@ def build_parser():
     s.add_argument("--listen", default="127.0.0.1", metavar="ADDR", help="address to listen on (127.0.0.1)")
     s.add_argument("--fg-rate", type=_number(0.0, 1000.0, "Hz", lo_open=True), default=60.0, metavar="HZ")
     s.add_argument("--fg-version", type=int, default=24, choices=(24, 25))
-    s.add_argument("--out", metavar="DIR")
+    s.add_argument("--out", metavar="DIR", help="results folder (default: a new out/fly-SCENARIO/STAMP)")
+    s.add_argument("--force", action="store_true", help="replace the results in an --out folder that holds some")
     s.set_defaults(func=cmd_fly)
+    s = sub.add_parser("compare", help="runs side by side: metrics, verdicts, overlaid time histories")
+    s.add_argument("runs", nargs="+", metavar="DIR", help="run folders written by afcs run (two or more)")
+    s.add_argument("--labels", metavar="A,B,...", help="names of the runs in tables and legends")
+    s.add_argument("--signals", metavar="S1,S2,...",
+                   help=f"signals to overlay (default: the first {DEFAULT_COMPARE_SIGNALS} every run recorded)")
+    s.add_argument("--out", metavar="DIR", help="where compare.png and comparison.json go (default out/compare/STAMP)")
+    s.add_argument("--force", action="store_true", help="replace what an --out folder holds")
+    s.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    s.set_defaults(func=cmd_compare)
     s = sub.add_parser("bench", help="steps/s of raw JSBSim and of a closed-loop Simulation")
     s.add_argument("--json", action="store_true")
     s.add_argument("--duration", type=_number(0.0, 1e5, "s", lo_open=True), default=30.0,
@@ -691,7 +838,8 @@ def build_parser():
     s.add_argument("--no-progress", action="store_true")
     s.set_defaults(func=cmd_campaign)
     s = sub.add_parser("demo", help="the main job: qballx4-square with and without the fault")
-    s.add_argument("--out", default="out/demo", metavar="DIR")
+    s.add_argument("--out", metavar="DIR", help="results folder (default: a new out/demo/STAMP, out/demo/latest)")
+    s.add_argument("--force", action="store_true", help="replace the results in an --out folder that holds some")
     s.set_defaults(func=cmd_demo)
 
     s = sub.add_parser("design", help="QFT lateral autopilot of the small UAV (book ch. 2)")

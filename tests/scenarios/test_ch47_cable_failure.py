@@ -115,3 +115,17 @@ def test_afcs_holds_a_trimmed_flight_with_the_stick_fixed():
     assert (late["u"] - late["u"].iloc[0]).abs().max() < 0.3
     assert late["afcs.dash"].abs().max() < 0.065         # within its authority
     assert abs(late["afcs.dash"].iloc[-1] - late["afcs.dash"].iloc[-50]) < 1e-4   # settled
+
+
+def test_a_run_that_stops_before_the_failure_is_not_recovered_and_raises_nothing():
+    """A coupled run ended by a condition before the hook opens (26 s): no transient to assess."""
+    import math
+
+    import pandas as pd
+
+    from afcs.model.slings import suspension
+    from afcs.scenarios.ch47 import CableFailureScenario
+
+    df = pd.DataFrame({"t": [0.0, 0.02, 0.04]})
+    m = CableFailureScenario.assess(df, suspension(2), {})
+    assert m["recovered"] == 0.0 and math.isnan(m["ads33_level"])

@@ -20,11 +20,11 @@ MUST_HOLD = ("rudder-runaway", "stabiliser-runaway", "elevator-jam", "aileron-st
 CONTROL_DERIVATIVES = ("Cl_da", "Cm_de", "Cn_dr", "Cm_ih")
 
 
-#: make test flies both laws on the failures that demand most of each (the adaptive law on the rudder
-#: runaway, the elevator jam and Flight 1862, the incremental on Flight 1862 and the rudder runaway);
-#: make test-long flies the other five
-_LONG = {("aileron-stuck", "andi"), ("stabiliser-runaway", "andi"), ("stabiliser-runaway", "indi"),
-         ("elevator-jam", "indi"), ("aileron-stuck", "indi")}
+#: make test flies each law once on a must-hold failure (the adaptive law on Flight 1862, the README's
+#: example; the incremental on the rudder runaway) and the adaptive law on the lost fin below; make
+#: test-long flies the other eight (the suite's time on CI is what this trades against)
+_MAKE_TEST = {("flight1862", "andi"), ("rudder-runaway", "indi")}
+_LONG = {(f, law) for f in MUST_HOLD for law in ("andi", "indi")} - _MAKE_TEST
 CASES = [pytest.param(f, law, marks=pytest.mark.long) if (f, law) in _LONG else (f, law)
          for f in MUST_HOLD for law in ("andi", "indi")]
 

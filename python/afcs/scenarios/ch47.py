@@ -135,7 +135,13 @@ class CableFailureScenario(Scenario):
 
     @staticmethod
     def assess(df, slings, broken):
-        """Metrics of the failure transient from the coupled time history."""
+        """Metrics of the failure transient from the coupled time history (NaN, and not recovered,
+        when the run stopped before the failure)."""
+        if not len(df) or df["t"].iloc[-1] < FAIL_TIME:
+            nan = math.nan
+            return {"peak_pitch_rate_deg_s": nan, "max_sling_tension_n": nan, "ads33_level": nan,
+                    "max_attitude_change_deg": nan, "max_accel_change_g": nan, "max_accel_change_raw_g": nan,
+                    "eol_exceeded": nan, "slings_broken_by_load": nan, "load_carried": nan, "recovered": 0.0}
         at = df.iloc[(df["t"] - FAIL_TIME).abs().argmin()]
         after = df[df["t"] >= FAIL_TIME]
         window = after[after["t"] <= FAIL_TIME + ADS33_WINDOW]

@@ -115,6 +115,8 @@ class PilotInput(Law):
         self.rate_hz = float(rate_hz)
         self.received = self.accepted = self.rejected = self.foreign = self.clipped = 0
         self.latest = None
+        self.started = False        # stepped at least once
+        self.interrupted = False    # set by a Ctrl-C handler: the next step ends the session
         self._ranges = [FIELD_RANGES[f] for _, f, _, _, _ in self.map if f is not None]
 
     def close(self):
@@ -148,6 +150,10 @@ class PilotInput(Law):
             self.latest = held
 
     def step(self, t, m):
+        self.started = True
+        if self.interrupted:
+            # raised here, in Python between two steps, not inside a C++ call that could swallow it
+            raise KeyboardInterrupt("the pilot ended the session")
         self._poll()
         if self.latest is None:
             return dict(m)          # before the first packet: the inputs stay as the scenario set them

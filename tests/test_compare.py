@@ -1,0 +1,112 @@
+"""Comparable runs: each afcs run keeps its own folder, and afcs compare puts runs side by side."""
+
+import json
+import os
+
+import numpy as np
+import pytest
+
+from afcs.cli import main
+
+
+def _run(args, capsys):
+    rc = main(args)
+    out = capsys.readouterr()
+    return rc, out.out, out.err
+
+
+@pytest.fixture(scope="module")
+def two_runs(tmp_path_factory):
+    """The Qball-X4 square fault-free (in a stamped folder) and with the 18 % loss (in --out)."""
+    root = tmp_path_factory.mktemp("runs")
+    cwd = os.getcwd()
+    os.chdir(root)
+    try:
+        assert main(["run", "qballx4-square", "--no-progress"]) == 0
+        assert main(["run", "qballx4-square", "--no-progress"]) == 0
+        assert main(["run", "qballx4-square", "-p", "loss=0.18", "--no-progress", "--out", "sq18"]) == 0
+    finally:
+        os.chdir(cwd)
+    return root
+
+
+def test_a_run_never_overwrites_another(two_runs, capsys):
+    parent = two_runs / "out" / "qballx4-square"
+    stamped = sorted(p for p in parent.iterdir() if p.is_dir() and not p.is_symlink())
+    assert len(stamped) == 2                                   # two runs, two folders
+    assert (parent / "latest").resolve() == stamped[-1].resolve()
+    for p in stamped:
+        assert (p / "metrics.json").is_file() and (p / "timeseries.csv").is_file()
+    # an --out that holds a run is refused, and kept as it was, unless --force
+    before = (two_runs / "sq18" / "metrics.json").read_text()
+    rc, _, err = _run(["run", "qballx4-square", "--no-progress", "--out", str(two_runs / "sq18")], capsys)
+    assert rc == 2 and "holds an earlier run" in err and "--force" in err
+    assert (two_runs / "sq18" / "metrics.json").read_text() == before
+
+
+def test_force_replaces_the_results_of_an_out_folder(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert main(["run", "qballx4-square", "-p", "loss=0.18", "--no-progress", "--out", str(out)]) == 0
+    (out / "stale.png").write_bytes(b"old figure")
+    assert main(["run", "qballx4-square", "--no-progress", "--out", str(out), "--force"]) == 0
+    info = json.loads((out / "metrics.json").read_text())
+    assert info["parameters"]["loss"] == 0.0 and not (out / "stale.png").exists()
+
+
+def test_compare_puts_metrics_verdicts_and_time_histories_side_by_side(two_runs, tmp_path, capsys):
+    from afcs.assess.compare import compare_runs
+
+    nominal, loss = two_runs / "out" / "qballx4-square" / "latest", two_runs / "sq18"
+    rc, text, err = _run(["compare", str(nominal), str(loss), "--labels", "nominal,loss18",
+                          "--signals", "z,phi,psi", "--out", str(tmp_path / "c")], capsys)
+    assert rc == 0, err
+    assert "loss" in text.split("parameters that differ")[1].split("metrics")[0]
+    assert "rms_error_m" in text and "tracking" in text and (tmp_path / "c" / "compare.png").is_file()
+    c = compare_runs([nominal, loss], ["nominal", "loss18"])
+    a, b = (json.loads((p / "metrics.json").read_text())["metrics"] for p in (nominal, loss))
+    assert c.metrics.loc["rms_error_m", "nominal"] == a["rms_error_m"]
+    assert c.metrics.loc["rms_error_m", "loss18"] == b["rms_error_m"] > 3 * a["rms_error_m"]
+    assert np.isnan(c.metrics.loc["max_height_loss_m", "nominal"])      # reported by one run only
+    assert c.verdicts.loc["tracking", "nominal"] == "PASS" and c.verdicts.loc["tracking", "loss18"] == ""
+    assert list(c.parameters.index) == ["loss"]                          # only what differs
+    assert {"z", "phi", "psi", "x"} <= set(c.common_signals)
+
+
+def test_the_overlay_draws_each_run_in_degrees_without_wraps(two_runs):
+    from afcs.assess.compare import compare_runs
+    from afcs.plots.compare import overlay_plot
+
+    c = compare_runs([two_runs / "out" / "qballx4-square" / "latest", two_runs / "sq18"])
+    fig = overlay_plot(c, ["z", "psi"], {"z": "m", "psi": "rad"})
+    z_ax, psi_ax = fig.axes[:2]
+    assert len(z_ax.lines) == len(psi_ax.lines) == 2
+    for line, run in zip(z_ax.lines, c.runs):
+        assert np.array_equal(line.get_ydata(), run.timeseries["z"].to_numpy())
+    for line in psi_ax.lines:                    # a heading near north: about 0 deg, not 360
+        y = np.asarray(line.get_ydata())
+        assert -180.0 < y[0] <= 180.0 and np.max(np.abs(np.diff(y))) < 90.0
+    assert "psi (deg)" == psi_ax.get_ylabel()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["compare", "nowhere"], "two run folders"),
+    (["compare", "nowhere", "elsewhere"], "no metrics.json"),
+])
+def test_compare_refuses_what_is_not_two_runs(args, message, capsys):
+    rc, _, err = _run(args, capsys)
+    assert rc == 2 and message in err
+
+
+def test_compare_refuses_a_signal_not_every_run_recorded(two_runs, capsys):
+    rc, _, err = _run(["compare", str(two_runs / "out" / "qballx4-square" / "latest"), str(two_runs / "sq18"),
+                       "--signals", "z,no_such_signal"], capsys)
+    assert rc == 2 and "no_such_signal" in err
+
+
+def test_make_demo_overlays_the_runs_it_compares_and_says_what_the_fault_is(tmp_path, capsys):
+    rc, text, _ = _run(["demo", "--out", str(tmp_path / "demo")], capsys)
+    assert rc == 0
+    assert "the fault: 18 % of total thrust lost at t = 10 s" in text
+    assert (tmp_path / "demo" / "compare.png").is_file()
+    for loss in ("0.00", "0.18"):
+        assert (tmp_path / "demo" / f"loss-{loss}" / "report.html").is_file()
