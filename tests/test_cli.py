@@ -17,7 +17,7 @@ def afcs(*args, cwd=None):
 def test_list_json(capsys):
     assert main(["list", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
-    assert set(data) == {"vehicles", "scenarios", "failure_channels"}
+    assert set(data) == {"vehicles", "scenarios", "failure_channels", "campaigns"}
     assert {v["name"] for v in data["vehicles"]} == {"QballX4", "Aerosonde", "B747RECOVER", "CH47", "Container",
                                                           "FA18AAW"}
     sq = {s["name"]: s for s in data["scenarios"]}["qballx4-square"]
@@ -249,3 +249,42 @@ def test_set_takes_a_model_parameter_and_refuses_nan_and_repeats(capsys):
         assert main(["trim", "QballX4", "--hover", *args]) == 2
         err = capsys.readouterr().err.strip().splitlines()
         assert len(err) == 1 and text in err[0], err
+
+
+def test_list_is_a_short_table_and_show_gives_one_in_full(tmp_path, capsys, monkeypatch):
+    from afcs.scenarios import SCENARIOS
+
+    assert main(["list"]) == 0
+    text = capsys.readouterr().out
+    assert len(text.splitlines()) < 45                        # one line per entry, not every parameter
+    for name in SCENARIOS:
+        assert f"  {name} " in text
+    assert "ch47-envelope" in text and "recover-ftc" in text  # the campaigns too
+    assert main(["list", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert {c["name"] for c in data["campaigns"]} == {"ch47-envelope", "recover-ftc"}
+
+    monkeypatch.chdir(tmp_path)
+    assert main(["show", "qballx4-square"]) == 0
+    text = capsys.readouterr().out
+    assert "fault_time       10.0       s      [0, 10000]" in text and "docs/vehicles/QballX4.md" in text
+    assert "listed here once it has run" in text
+    assert main(["run", "qballx4-square", "-p", "loss=0.18", "--no-progress"]) == 0
+    capsys.readouterr()
+    assert main(["show", "qballx4-square"]) == 0
+    text = capsys.readouterr().out
+    assert "PASS  airborne: min_height_m >= 0.45" in text and "track.png" in text and "the run took" in text
+    assert main(["show", "CH47"]) == 0
+    text = capsys.readouterr().out
+    assert "collective" in text and "failure channels: none" in text and "ch47-cable-failure" in text
+    assert main(["show", "ch47-envelope"]) == 0
+    assert "360 runs" in capsys.readouterr().out
+    assert main(["show", "no-such-thing"]) == 2
+
+
+def test_progress_into_a_log_is_a_few_named_lines_not_bar_redraws(tmp_path):
+    p = afcs("run", "qballx4-square", "--out", str(tmp_path / "r"))
+    assert p.returncode == 0
+    lines = [ln for ln in p.stderr.splitlines() if "qballx4-square (simulation" in ln]
+    assert "\r" not in p.stderr and 2 <= len(lines) <= 5, p.stderr
+    assert "100 %" in lines[-1]

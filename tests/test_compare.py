@@ -110,3 +110,22 @@ def test_make_demo_overlays_the_runs_it_compares_and_says_what_the_fault_is(tmp_
     assert (tmp_path / "demo" / "compare.png").is_file()
     for loss in ("0.00", "0.18"):
         assert (tmp_path / "demo" / f"loss-{loss}" / "report.html").is_file()
+
+
+def test_the_load_figure_draws_its_attitude_without_wrap_jumps():
+    """A container hanging still at a heading through north and a roll about 180 deg: flat lines."""
+    from types import SimpleNamespace
+
+    import pandas as pd
+
+    from afcs.plots.helicopter import continuous_deg, load_plot
+
+    t = np.linspace(0.0, 10.0, 501)
+    psi = np.mod(0.01 * np.sin(t), 2 * np.pi)                    # 0..360 wrap at each crossing
+    phi = np.where(np.sin(3 * t) > 0, np.pi - 0.001, -np.pi + 0.001)   # +-180 flips
+    df = pd.DataFrame({"t": t, "load_psi": psi, "load_phi": phi, "load_theta": 0.02 * np.ones_like(t)})
+    fig = load_plot(SimpleNamespace(timeseries=df, scenario="ch47-cable-failure"))
+    for line in fig.axes[0].lines[:3]:
+        y = np.asarray(line.get_ydata())
+        assert np.max(np.abs(np.diff(y))) < 1.0, line.get_label()     # no jump of 360 deg
+    assert continuous_deg([6.2, 6.28, 0.01])[0] == pytest.approx(np.degrees(6.2) - 360.0)

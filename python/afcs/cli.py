@@ -137,25 +137,120 @@ def _listing():
             "failure_channels": channels}
 
 
+def _campaign_listing():
+    from .campaign import CAMPAIGNS
+
+    return [{"name": c.name, "scenario": c.scenario, "description": c.description, "runs": len(c.runs()),
+             "quick_runs": len(c.runs(quick=True)), "grid": c.grid} for c in CAMPAIGNS.values()]
+
+
+def _short(text, width):
+    return text if len(text) <= width else text[:width - 3].rstrip() + "..."
+
+
 def cmd_list(args):
     data = _listing()
+    data["campaigns"] = _campaign_listing()
     if args.json:
-        print(json.dumps(data, indent=2))
+        print(json.dumps(data, indent=2, default=str))
         return 0
-    print("Vehicles")
-    for v in data["vehicles"]:
-        print(f"  {v['name']:<12} {v['description']}")
-    print("\nScenarios")
-    for s in data["scenarios"]:
-        print(f"  {s['name']:<16} {s['description']}")
-        for p in s["parameters"]:
-            rng = f" [{p['min']:g}, {p['max']:g}]" if p["min"] is not None else ""
-            unit = f" {p['unit']}" if p["unit"] else ""
-            print(f"      -p {p['name']}={p['default']!s:<8} {p['type']}{rng}{unit}  {p['description']}")
-    print("\nFailure channels")
+    channels = {}
     for c in data["failure_channels"]:
-        print(f"  {c['vehicle']:<10} {c['channel']:<36} nominal {c['nominal']:g}, range "
-              f"[{c['min']:g}, {c['max']:g}] {c['unit']}")
+        channels[c["vehicle"]] = channels.get(c["vehicle"], 0) + 1
+    print("Vehicles                                                   failure channels")
+    for v in data["vehicles"]:
+        print(f"  {v['name']:<12} {_short(v['description'], 56):<56} {channels.get(v['name'], 0):>3}")
+    print("\nScenarios (afcs show NAME: parameters with units and ranges, criteria, figures)")
+    for s in data["scenarios"]:
+        print(f"  {s['name']:<27} {s['vehicle'] or '-':<12} {_short(s['description'], 70)}")
+    print("\nCampaigns (afcs campaign NAME)")
+    for c in data["campaigns"]:
+        print(f"  {c['name']:<16} {c['runs']:>4} runs ({c['quick_runs']} with --quick)  {_short(c['description'], 60)}")
+    print("\nafcs show NAME for one in full, afcs list --json for everything")
+    return 0
+
+
+#: Where each scenario is documented (longest matching prefix of its name).
+_SCENARIO_DOCS = {"qballx4-square": "docs/vehicles/QballX4.md", "qballx4-": "docs/scenarios/qballx4-ftc.md",
+                  "recover-": "docs/scenarios/recover.md", "ch47-": "docs/scenarios/ch47-cable-failure.md",
+                  "uav-qft": "docs/scenarios/uav-qft.md", "gust-4dof": "docs/sysid.md",
+                  "gust-ortfir": "docs/scenarios/gust-ortfir.md"}
+
+
+def cmd_show(args):
+    """One scenario, vehicle or campaign in full."""
+    from .scenarios import SCENARIOS
+    from .vehicles import VEHICLES
+
+    campaigns = {c["name"]: c for c in _campaign_listing()}
+    name = args.name
+    if name in SCENARIOS:
+        return _show_scenario(SCENARIOS[name], campaigns)
+    if name in VEHICLES:
+        return _show_vehicle(VEHICLES[name], SCENARIOS)
+    if name in campaigns:
+        c = campaigns[name]
+        print(f"{c['name']}: campaign of {c['scenario']}, {c['runs']} runs ({c['quick_runs']} with --quick)\n"
+              f"  {c['description']}\n  grid:")
+        for k, vals in c["grid"].items():
+            print(f"    {k}: {', '.join(str(v) for v in vals)}")
+        print(f"  afcs show {c['scenario']} for its parameters and criteria; docs/campaigns.md")
+        return 0
+    from .errors import UnknownNameError
+
+    raise UnknownNameError("scenario, vehicle or campaign", name, sorted([*SCENARIOS, *VEHICLES, *campaigns]))
+
+
+def _show_scenario(scenario, campaigns):
+    doc = max((k for k in _SCENARIO_DOCS if scenario.name.startswith(k)), key=len, default=None)
+    print(f"{scenario.name}: {scenario.description}")
+    print(f"  vehicle: {scenario.vehicle or 'none (a pure Python experiment)'}"
+          + (f"; documented in {_SCENARIO_DOCS[doc]}" if doc else ""))
+    print("\n  parameters (-p NAME=VALUE):")
+    for p in scenario.parameters:
+        rng = f"[{p.min:g}, {p.max:g}]" if p.min is not None else ""
+        print(f"    {p.name:<16} {p.default!s:<10} {p.unit or '-':<6} {rng:<16} {p.description}")
+    used = [c["name"] for c in campaigns.values() if c["scenario"] == scenario.name]
+    if used:
+        print(f"\n  campaigns: {', '.join(used)}")
+    latest = Path("out") / scenario.name / "latest"
+    meta = latest / "metrics.json"
+    if not meta.is_file():
+        print(f"\n  metrics, criteria, figures: listed here once it has run (afcs run {scenario.name}),"
+              f" from {latest}/")
+        return 0
+    try:
+        info = json.loads(meta.read_text())
+    except (OSError, ValueError):
+        print(f"\n  {meta}: does not read")
+        return 0
+    took = info.get("wall_time_s")
+    print(f"\n  from the run in {latest}/ (its parameters: "
+          f"{', '.join(f'{k}={v}' for k, v in info.get('parameters', {}).items())})")
+    print(f"  stopped: {info.get('reason')}" + (f"; the run took {took:.1f} s (start-up and figures aside)" if took else ""))
+    print("  criteria:")
+    for v in info.get("verdicts", []):
+        print(f"    {'PASS' if v['passed'] else 'FAIL'}  {v['name']}: {v['metric']} {v['op']} {v['threshold']:g}"
+              f"  ({v.get('description', '')})")
+    print(f"  metrics (units in the names): {', '.join(info.get('metrics', {}))}")
+    figs = sorted(p.name for p in latest.glob("*.png"))
+    print(f"  figures: {', '.join(figs) or 'none'}; the page: {latest}/report.html")
+    return 0
+
+
+def _show_vehicle(vehicle, scenarios):
+    from .sim import failure_channels
+
+    print(f"{vehicle.name}: {vehicle.description}")
+    flown = [s for s in scenarios if scenarios[s].vehicle == vehicle.name]
+    print(f"  scenarios: {', '.join(flown) or 'none'}")
+    print("\n  signals (SI):")
+    for n, s in vehicle.all_signals.items():
+        print(f"    {n:<24} {s.unit or '-':<8} {s.description}")
+    chans = failure_channels(vehicle)
+    print("\n  failure channels:" + ("" if chans else " none"))
+    for c in chans.values():
+        print(f"    {c.prop:<40} nominal {c.nominal:g}, range [{c.min:g}, {c.max:g}] {c.unit}")
     return 0
 
 
@@ -173,19 +268,37 @@ def _parse_params(scenario, items):
 
 
 class _Progress:
-    """A progress bar on stderr that appears only for runs longer than ~2 s."""
+    """A progress bar on stderr that appears only for runs longer than ~2 s, named for what it runs.
 
-    def __init__(self, enabled=True):
+    When stderr is not a terminal (a log, CI), a line at each quarter instead of bar redraws.
+    """
+
+    def __init__(self, enabled=True, label="run"):
         self.bar = None
         self.enabled = enabled
+        self.label = label
+        self.tty = sys.stderr.isatty()
+        self._quarter = -1
+        self._last = (None, math.inf)       # (total, t) of the previous call
+        self._part = 0
 
     def __call__(self, t, total):
         if not self.enabled:
             return
+        if not self.tty:
+            if total != self._last[0] or t < self._last[1]:      # a scenario's next simulation
+                self._quarter, self._part = -1, self._part + 1
+            self._last = (total, t)
+            q = int(4 * t / total) if total > 0 else 4
+            if q > self._quarter:
+                self._quarter = q
+                print(f"afcs: {self.label} (simulation {self._part}): {min(100, 25 * q)} % "
+                      f"({t:.1f} of {total:.1f} sim-s)", file=sys.stderr)
+            return
         if self.bar is None:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=round(total, 3), unit="sim-s", delay=2.0, leave=False,
+            self.bar = tqdm(total=round(total, 3), unit="sim-s", delay=2.0, leave=False, desc=self.label,
                             file=sys.stderr, bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim-s")
         self.bar.update(round(t, 3) - self.bar.n)
 
@@ -202,7 +315,7 @@ def cmd_run(args):
     if args.realtime and not args.fg:
         raise _Usage("--realtime paces a FlightGear stream: give --fg HOST:PORT too")
     out = _run_dir(args.out, Path("out") / scenario.name, args.force)
-    progress = _Progress(enabled=not args.no_progress)
+    progress = _Progress(enabled=not args.no_progress, label=scenario.name)
     import contextlib
 
     stream = contextlib.nullcontext([])
@@ -211,6 +324,9 @@ def cmd_run(args):
 
         host, port = parse_address(args.fg)
         stream = streaming(host, port, args.fg_version, args.fg_rate, args.realtime)
+    import time
+
+    started = time.perf_counter()
     try:
         with stream as streams:
             result = scenario.run(progress=progress, **values)
@@ -219,11 +335,12 @@ def cmd_run(args):
         raise
     finally:
         progress.close()
+    took = time.perf_counter() - started
     if args.fg:
         print(f"streamed {sum(s.sent for s in streams)} FGNetFDM v{args.fg_version} packets to {args.fg} "
               f"({sum(s.errors for s in streams)} not delivered, {sum(s.unpackable for s in streams)} "
               f"not sent: a value beyond its field)", file=sys.stderr)
-    _write_result(scenario, result, out)
+    _write_result(scenario, result, out, took)
     if args.json:
         print(json.dumps(_jsonable(result.to_dict()), indent=2))
     else:
@@ -281,12 +398,16 @@ def cmd_fly(args):
     return 0
 
 
-def _write_result(scenario, result, out):
+def _write_result(scenario, result, out, wall_time=None):
+    """timeseries.csv, metrics.json (with the run's wall time, s, when given), the figures, report.html."""
     out.mkdir(parents=True, exist_ok=True)
     result.timeseries.to_csv(out / "timeseries.csv", index=False)
     for name, sim in result.cases.items():
         sim.timeseries.to_csv(out / f"timeseries-{name}.csv", index=False)
-    (out / "metrics.json").write_text(json.dumps(_jsonable(result.to_dict()), indent=2) + "\n")
+    summary = result.to_dict()
+    if wall_time is not None:
+        summary["wall_time_s"] = round(wall_time, 3)
+    (out / "metrics.json").write_text(json.dumps(_jsonable(summary), indent=2) + "\n")
     import matplotlib.pyplot as plt
 
     from .assess.report import write_report
@@ -698,7 +819,7 @@ def cmd_demo(args):
     base = _run_dir(args.out, "out/demo", args.force)
     rows = []
     for loss in (0.0, 0.18):
-        progress = _Progress()
+        progress = _Progress(label=f"qballx4-square, {100 * loss:.0f} % thrust loss")
         try:
             result = scenario.run(progress=progress, loss=loss)
         finally:
@@ -779,6 +900,9 @@ def build_parser():
     s = sub.add_parser("list", help="vehicles, scenarios and failure channels")
     s.add_argument("--json", action="store_true", help="one JSON object on stdout")
     s.set_defaults(func=cmd_list)
+    s = sub.add_parser("show", help="one scenario, vehicle or campaign in full")
+    s.add_argument("name")
+    s.set_defaults(func=cmd_show)
     s = sub.add_parser("run", help="run a scenario")
     s.add_argument("scenario")
     s.add_argument("-p", "--param", action="append", metavar="NAME=VALUE", help="scenario parameter")

@@ -9,18 +9,31 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def continuous_deg(angle_rad):
+    """An Euler angle (rad) in degrees without the jumps of its +-180 deg wrap, starting in (-180, 180]:
+    a heading through north, or a roll about +-180 deg, drawn as the motion it is."""
+    y = np.degrees(np.unwrap(np.asarray(angle_rad, dtype=float)))
+    if len(y):
+        y -= 360.0 * np.ceil((y[0] - 180.0) / 360.0)
+    return y
+
+
 def _stack(result, rows, title):
     df = result.timeseries
     fig, axes = plt.subplots(len(rows), 1, figsize=(7.0, 2.0 * len(rows) + 0.6), sharex=True, squeeze=False)
     axes = axes[:, 0]
     for ax, (label, cols) in zip(axes, rows):
         for col, name, scale in cols:
-            ax.plot(df["t"], df[col] * scale, lw=1.1, label=name)
+            angle = scale == np.degrees(1.0) and col.rsplit("_", 1)[-1] in ("phi", "theta", "psi")
+            ax.plot(df["t"], continuous_deg(df[col]) if angle else df[col] * scale, lw=1.1, label=name)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
         if len(cols) > 1:
             ax.legend(loc="best", fontsize=7)
         ax.axvline(26.0, color="tab:red", lw=0.8, ls="--")
+        if ax is axes[0]:
+            ax.annotate("front hook fails", (26.0, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
+                        textcoords="offset points", fontsize=7, color="tab:red")
     axes[-1].set_xlabel("time [s]")
     axes[0].set_title(title, fontsize=10)
     fig.tight_layout()
