@@ -288,3 +288,19 @@ def test_progress_into_a_log_is_a_few_named_lines_not_bar_redraws(tmp_path):
     lines = [ln for ln in p.stderr.splitlines() if "qballx4-square (simulation" in ln]
     assert "\r" not in p.stderr and 2 <= len(lines) <= 5, p.stderr
     assert "100 %" in lines[-1]
+
+
+def test_printed_numbers_carry_units_and_angles_show_degrees(capsys):
+    from afcs.assess.criteria import Criterion
+
+    assert main(["trim", "CH47", "--hover", "--alt", "100"]) == 0
+    text = capsys.readouterr().out
+    line = next(ln for ln in text.splitlines() if "collective-cm" in ln)
+    value = float(line.split()[1])
+    assert line.rstrip().endswith(f"m  ({100 * value:.4g} cm)")
+    lat = next(ln for ln in text.splitlines() if ln.strip().startswith("lat "))
+    assert "rad  (51.57 deg)" in lat
+    v = Criterion("bank", "phase.max_bank", "<=", 0.0872665, unit="rad").evaluate({"phase.max_bank": 0.02})
+    assert str(v) == "PASS  bank: phase.max_bank = 0.02 rad (1.15 deg) (needs <= 0.08727 rad (5 deg))"
+    v = Criterion("tracking", "rms_error_m", "<=", 0.05).evaluate({"rms_error_m": 0.1})
+    assert str(v) == "FAIL  tracking: rms_error_m = 0.1 m (needs <= 0.05 m)"        # the unit from the name

@@ -230,8 +230,10 @@ def _show_scenario(scenario, campaigns):
     print(f"  stopped: {info.get('reason')}" + (f"; the run took {took:.1f} s (start-up and figures aside)" if took else ""))
     print("  criteria:")
     for v in info.get("verdicts", []):
-        print(f"    {'PASS' if v['passed'] else 'FAIL'}  {v['name']}: {v['metric']} {v['op']} {v['threshold']:g}"
-              f"  ({v.get('description', '')})")
+        from .assess.criteria import _with_unit
+
+        print(f"    {'PASS' if v['passed'] else 'FAIL'}  {v['name']}: {v['metric']} {v['op']} "
+              f"{_with_unit(v['threshold'], v.get('unit', ''))}  ({v.get('description', '')})")
     print(f"  metrics (units in the names): {', '.join(info.get('metrics', {}))}")
     figs = sorted(p.name for p in latest.glob("*.png"))
     print(f"  figures: {', '.join(figs) or 'none'}; the page: {latest}/report.html")
@@ -692,11 +694,22 @@ def cmd_trim(args):
     else:
         print(f"{model.vehicle} trimmed by {res.solver} in {res.time_s * 1000:.1f} ms "
               f"(largest residual {max(abs(r) for r in res.residuals.values()):.1e})")
-        for name, val in res.inputs.items():
-            print(f"  {name:<40} {val: .6g} {model.variables[name].unit}")
-        for name, val in res.state.items():
-            print(f"  {name:<40} {val: .6g} {model.variables[name].unit}")
+        for name, val in [*res.inputs.items(), *res.state.items()]:
+            print(f"  {name:<40} {_si_text(name, val, model.variables[name].unit)}")
     return 0
+
+
+def _si_text(name, value, unit):
+    """An SI value with its unit, and beside it what an engineer reads: degrees for radians, the
+    property's own unit where its name gives one (``fcs/ch47/collective-cm``: cm)."""
+    text = f"{value: .6g} {unit}".rstrip()
+    if unit in ("rad", "rad/s"):
+        text += f"  ({math.degrees(value):.4g} {unit.replace('rad', 'deg')})"
+    elif unit == "m" and name.endswith("-cm"):
+        text += f"  ({100 * value:.4g} cm)"
+    elif unit == "m" and name.endswith("-ft"):
+        text += f"  ({value / 0.3048:.5g} ft)"
+    return text
 
 
 def _names(text, option="--states"):

@@ -12,6 +12,27 @@ from dataclasses import asdict, dataclass
 
 _OPS = {"<=": operator.le, "<": operator.lt, ">=": operator.ge, ">": operator.gt, "==": operator.eq}
 
+#: The unit a metric's name ends with (``rms_error_m``), for criteria that do not give one.
+SUFFIX_UNITS = {"_m": "m", "_s": "s", "_deg": "deg", "_dps": "deg/s", "_deg_s": "deg/s", "_n": "N", "_g": "g",
+                "_mps": "m/s", "_kt": "kt", "_pct": "%", "_hz": "Hz", "_rad": "rad", "_kg": "kg", "_cm": "cm",
+                "_g2": "g^2"}
+
+
+def unit_of(metric):
+    """The unit in a metric's name, or "" (a ratio, a count, a flag)."""
+    return next((u for suffix, u in sorted(SUFFIX_UNITS.items(), key=lambda kv: -len(kv[0]))
+                 if metric.endswith(suffix)), "")
+
+
+def _with_unit(x, unit):
+    """`x` with its unit, and in degrees beside radians where an engineer reads degrees."""
+    if not isinstance(x, (int, float)) or isinstance(x, bool):
+        return str(x)
+    text = f"{x:.4g}" + (f" {unit}" if unit else "")
+    if unit in ("rad", "rad/s") and math.isfinite(x):
+        text += f" ({math.degrees(x):.3g} {unit.replace('rad', 'deg')})"
+    return text
+
 
 @dataclass(frozen=True)
 class Criterion:
@@ -36,6 +57,7 @@ class Criterion:
     op: str
     threshold: float
     description: str = ""
+    unit: str = ""
 
     def __post_init__(self):
         if self.op not in _OPS:
@@ -46,7 +68,8 @@ class Criterion:
         value = metrics.get(self.metric, math.nan)
         ok = isinstance(value, (int, float)) and not math.isnan(value) and \
             bool(_OPS[self.op](value, self.threshold))
-        return Verdict(self.name, ok, value, self.op, self.threshold, self.metric, self.description)
+        return Verdict(self.name, ok, value, self.op, self.threshold, self.metric, self.description,
+                       self.unit or unit_of(self.metric))
 
 
 @dataclass(frozen=True)
@@ -60,6 +83,7 @@ class Verdict:
     threshold: float
     metric: str
     description: str = ""
+    unit: str = ""
 
     def to_dict(self):
         """JSON-ready dict."""
@@ -67,7 +91,8 @@ class Verdict:
 
     def __str__(self):
         mark = "PASS" if self.passed else "FAIL"
-        return f"{mark}  {self.name}: {self.metric} = {self.value:.4g} (needs {self.op} {self.threshold:g})"
+        return (f"{mark}  {self.name}: {self.metric} = {_with_unit(self.value, self.unit)} "
+                f"(needs {self.op} {_with_unit(self.threshold, self.unit)})")
 
 
 def evaluate(criteria, metrics):
