@@ -80,6 +80,12 @@ def test_gust_ortfir_reduces_wing_fold_vibration_at_least_as_much_as_the_fir(see
     assert res.passed
     # a symmetric aircraft in a vertical gust: both sides alike
     assert abs(m["ortfir_nz_fold_left_reduction"] / m["ortfir_nz_fold_right_reduction"] - 1) < 0.01
+    if seed == 0 and basis == "aircraft":
+        # the spectra figure shades the band the claim is about and gives the reductions in its title
+        fig = GustORTFIRScenario().figures(res)["spectra"]
+        spans = [(p.get_x(), p.get_x() + p.get_width()) for p in fig.axes[0].patches if hasattr(p, "get_width")]
+        assert any(abs(lo - 2.0) < 1e-9 and abs(hi - 20.0) < 1e-9 for lo, hi in spans), spans
+        assert f"{m['ortfir_wing_fold_reduction']:.2f} (ORTFIR)" in fig._suptitle.get_text()
 
 
 def test_wing_fold_accelerometers_see_the_roll_acceleration(trimmed):

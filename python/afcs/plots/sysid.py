@@ -64,9 +64,10 @@ def model_frf_plot(result, ax=None):
 _CASES = (("none", "without control", "-"), ("fir", "adaptive FIR", "--"), ("ortfir", "adaptive ORTFIR", ":"))
 
 
-def gust_spectra_plot(result, fs=200.0):
+def gust_spectra_plot(result, fs=200.0, band=None):
     """Auto-spectra of the right and left wing-fold load factors without control, with FIR, with ORTFIR
-    (book ch. 4, Figs 11-12), over the second half of the run, with the 4-30 Hz zoom."""
+    (book ch. 4, Figs 11-12), over the second half of the run, with the 4-30 Hz zoom; `band` (Hz), the
+    band the reduction claim is about, is shaded, and the title gives the reductions measured there."""
     from scipy import signal
 
     ts = result.timeseries
@@ -79,10 +80,18 @@ def gust_spectra_plot(result, fs=200.0):
                 k = (f >= lo) & (f <= hi)
                 axes[row, col].semilogy(f[k], p[k], style, label=label)
         for col in range(2):
+            if band is not None:
+                axes[row, col].axvspan(*band, color="tab:green", alpha=0.08,
+                                       label=f"the claim's band, {band[0]:g}-{band[1]:g} Hz")
             axes[row, col].set_title(f"Nz at the {side} wing fold" + (" (zoom)" if col else ""))
             axes[row, col].set_xlabel("frequency (Hz)")
             axes[row, col].set_ylabel("PSD (g^2/Hz)")
-    axes[0, 0].legend()
+    axes[0, 0].legend(fontsize=8)
+    m = getattr(result, "metrics", {})
+    if band is not None and "ortfir_wing_fold_reduction" in m:
+        fig.suptitle(f"Wing-fold spectra in the gust: power in {band[0]:g}-{band[1]:g} Hz divided by "
+                     f"{m['ortfir_wing_fold_reduction']:.2f} (ORTFIR) and {m['fir_wing_fold_reduction']:.2f} (FIR)",
+                     fontsize=10)
     fig.tight_layout()
     return fig
 
@@ -102,5 +111,6 @@ def gust_time_plot(result, zoom=5.0):
             axes[row, col].set_xlabel("t (s)")
         axes[row, 0].set_ylabel("load factor (g)")
     axes[0, 0].legend()
+    fig.suptitle("Wing-fold load factors in the gust: without control, adaptive FIR, adaptive ORTFIR", fontsize=10)
     fig.tight_layout()
     return fig

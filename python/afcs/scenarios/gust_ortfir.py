@@ -366,7 +366,7 @@ class GustORTFIRScenario(Scenario):
         g_sd, g_frf, _ = result.secondary
         return {"stabilisation": stabilisation_plot(result.diagram, *result.frf),
                 "secondary_stabilisation": stabilisation_plot(g_sd, *g_frf),
-                "spectra": gust_spectra_plot(result), "time": gust_time_plot(result)}
+                "spectra": gust_spectra_plot(result, FS, BAND), "time": gust_time_plot(result)}
 
 
 #: The stated factor of the ORTFIR's 2-20 Hz wing-fold power reduction (the
