@@ -129,3 +129,24 @@ def test_the_load_figure_draws_its_attitude_without_wrap_jumps():
         y = np.asarray(line.get_ydata())
         assert np.max(np.abs(np.diff(y))) < 1.0, line.get_label()     # no jump of 360 deg
     assert continuous_deg([6.2, 6.28, 0.01])[0] == pytest.approx(np.degrees(6.2) - 360.0)
+
+
+def test_the_envelope_figure_shows_not_recovered_loads_as_such_not_as_zero_knots():
+    import pandas as pd
+
+    from afcs.plots.helicopter import envelope_plot
+
+    rows = []
+    for speed in (10.0, 30.0, 50.0):
+        for mass, ok in ((2000.0, 1.0), (6000.0, 1.0 if speed < 40 else 0.0), (10000.0, 0.0)):
+            rows.append({"param.suspension": 2, "param.control": "pid", "param.reaction_s": 1.0,
+                         "param.speed_kt": speed, "param.load_kg": mass, "metric.recovered": ok,
+                         "reason": "completed"})
+    fig = envelope_plot(pd.DataFrame(rows), 2)
+    ax = fig.axes[0]
+    env = next(ln for ln in ax.lines if ln.get_label().endswith("envelope"))
+    y = np.asarray(env.get_ydata(), dtype=float)
+    assert y[0] == 50.0 and y[1] == 30.0 and np.isnan(y[2])     # 10 t: no point, not 0 kt
+    crosses = [ln for ln in ax.lines if ln.get_marker() == "x" and len(ln.get_xdata())]
+    assert sum(len(ln.get_xdata()) for ln in crosses) == 4      # 6 t at 50 kt, 10 t at all three
+    assert ax.get_ylim()[0] > 0.0                               # the panel is the tested band

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -73,33 +75,48 @@ def envelope_plot(table, points):
     """Safety envelope (Figs 12-13 style): the highest speed recovered against load mass.
 
     One panel per control (PID, AFCS), one line per reaction time; a speed
-    counts when the run at it and every lower speed recovered.
+    counts when the run at it and every lower speed recovered. Every run
+    tested is drawn: a filled dot where it recovered, a red cross where it
+    did not. A load recovered at no speed has no envelope point (not a line to
+    0 kt), and the band of speeds tested is the panel's: nothing outside it
+    was flown.
     """
     t = table[(table.get("param.suspension") == points) & (table["reason"] != "error")]
     if t.empty:
         return None
     controls = sorted(t["param.control"].unique())
-    fig, axes = plt.subplots(1, len(controls), figsize=(4.2 * len(controls), 3.6), sharey=True, squeeze=False)
+    speeds_tested = sorted(t["param.speed_kt"].unique())
+    fig, axes = plt.subplots(1, len(controls), figsize=(4.6 * len(controls), 3.9), sharey=True, squeeze=False)
+    reactions = sorted(t["param.reaction_s"].unique())
     for ax, control in zip(axes[0], controls):
         c = t[t["param.control"] == control]
-        for reaction in sorted(c["param.reaction_s"].unique()):
+        for i, reaction in enumerate(reactions):
             r = c[c["param.reaction_s"] == reaction]
-            masses, speeds = [], []
+            dx = 0.12 * (i - (len(reactions) - 1) / 2)       # the reaction times side by side
+            masses, envelope = [], []
             for mass in sorted(r["param.load_kg"].unique()):
                 m = r[r["param.load_kg"] == mass].sort_values("param.speed_kt")
-                ok = 0.0
+                ok = math.nan
                 for _, row in m.iterrows():
                     if row["metric.recovered"] != 1.0:
                         break
                     ok = row["param.speed_kt"]
-                masses.append(mass / 1000.0)
-                speeds.append(ok)
-            ax.plot(masses, speeds, marker="o", label=f"reaction {reaction:g} s")
+                masses.append(mass / 1000.0 + dx)
+                envelope.append(ok)
+                good = m["metric.recovered"] == 1.0
+                ax.plot(np.full(good.sum(), mass / 1000.0 + dx), m["param.speed_kt"][good], "o", ms=3,
+                        color=f"C{i}", alpha=0.6)
+                ax.plot(np.full((~good).sum(), mass / 1000.0 + dx), m["param.speed_kt"][~good], "x", ms=4,
+                        color="tab:red", alpha=0.7)
+            ax.plot(masses, envelope, marker="o", color=f"C{i}", label=f"reaction {reaction:g} s: envelope")
+        ax.plot([], [], "x", color="tab:red", label="run not recovered")
         ax.set_title(f"{points}-point, {control.upper()}", fontsize=10)
         ax.set_xlabel("load [t]")
+        ax.set_ylim(speeds_tested[0] - 5.0, speeds_tested[-1] + 5.0)
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-    axes[0][0].set_ylabel("highest speed recovered [kt]")
+    axes[0][0].set_ylabel(f"speed [kt] (tested {speeds_tested[0]:g}-{speeds_tested[-1]:g})")
+    fig.suptitle("Front-hook failure: the highest speed up to which every run recovered", fontsize=10)
     fig.tight_layout()
     return fig
 
