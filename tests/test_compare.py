@@ -150,3 +150,10 @@ def test_the_envelope_figure_shows_not_recovered_loads_as_such_not_as_zero_knots
     crosses = [ln for ln in ax.lines if ln.get_marker() == "x" and len(ln.get_xdata())]
     assert sum(len(ln.get_xdata()) for ln in crosses) == 4      # 6 t at 50 kt, 10 t at all three
     assert ax.get_ylim()[0] > 0.0                               # the panel is the tested band
+
+
+def test_force_touches_only_run_folders(tmp_path, capsys):
+    """A folder of other files is not a run: --out there runs (nothing refused, nothing deleted)."""
+    (tmp_path / "notes.png").write_bytes(b"a figure of mine")
+    assert main(["run", "qballx4-square", "--no-progress", "--out", str(tmp_path), "--force"]) == 0
+    assert (tmp_path / "notes.png").read_bytes() == b"a figure of mine"

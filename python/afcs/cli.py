@@ -78,10 +78,12 @@ _RUN_FILES = ("metrics.json", "timeseries.csv")
 
 
 def _held_runs(folder):
-    """The result files of earlier runs in `folder` or its sub-folders one level down (make demo's)."""
-    return [p for pattern in ("*", "*/*") for p in sorted(folder.glob(pattern))
+    """The result files of earlier runs in `folder` or its sub-folders one level down (make demo's):
+    only in a folder with a metrics.json (a run's), so that no other file is ever taken for one."""
+    runs = [m.parent for m in [folder / "metrics.json", *sorted(folder.glob("*/metrics.json"))] if m.is_file()]
+    return [p for run in runs for p in sorted(run.iterdir())
             if p.is_file() and (p.name in _RUN_FILES or p.name.startswith("timeseries-")
-                                or p.suffix in (".png", ".html"))]
+                                or p.suffix in (".png", ".html") or p.name == "comparison.json")]
 
 
 def _run_dir(arg, parent, force=False):
@@ -230,10 +232,10 @@ def _show_scenario(scenario, campaigns):
     print(f"  stopped: {info.get('reason')}" + (f"; the run took {took:.1f} s (start-up and figures aside)" if took else ""))
     print("  criteria:")
     for v in info.get("verdicts", []):
-        from .assess.criteria import _with_unit
+        from .assess.criteria import with_unit
 
         print(f"    {'PASS' if v['passed'] else 'FAIL'}  {v['name']}: {v['metric']} {v['op']} "
-              f"{_with_unit(v['threshold'], v.get('unit', ''))}  ({v.get('description', '')})")
+              f"{with_unit(v['threshold'], v.get('unit', ''))}  ({v.get('description', '')})")
     print(f"  metrics (units in the names): {', '.join(info.get('metrics', {}))}")
     figs = sorted(p.name for p in latest.glob("*.png"))
     print(f"  figures: {', '.join(figs) or 'none'}; the page: {latest}/report.html")

@@ -1,3 +1,3 @@
 """Criteria: turn metrics into verdicts."""
 
-from .criteria import Criterion, Verdict, evaluate  # noqa: F401
+from .criteria import Criterion, Verdict, evaluate, unit_of, with_unit  # noqa: F401

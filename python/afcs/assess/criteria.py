@@ -24,8 +24,14 @@ def unit_of(metric):
                  if metric.endswith(suffix)), "")
 
 
-def _with_unit(x, unit):
-    """`x` with its unit, and in degrees beside radians where an engineer reads degrees."""
+def with_unit(x, unit):
+    """`x` with its unit, and in degrees beside radians where an engineer reads degrees.
+
+    Examples
+    --------
+    >>> with_unit(0.0872665, "rad")
+    '0.08727 rad (5 deg)'
+    """
     if not isinstance(x, (int, float)) or isinstance(x, bool):
         return str(x)
     text = f"{x:.4g}" + (f" {unit}" if unit else "")
@@ -91,8 +97,8 @@ class Verdict:
 
     def __str__(self):
         mark = "PASS" if self.passed else "FAIL"
-        return (f"{mark}  {self.name}: {self.metric} = {_with_unit(self.value, self.unit)} "
-                f"(needs {self.op} {_with_unit(self.threshold, self.unit)})")
+        return (f"{mark}  {self.name}: {self.metric} = {with_unit(self.value, self.unit)} "
+                f"(needs {self.op} {with_unit(self.threshold, self.unit)})")
 
 
 def evaluate(criteria, metrics):

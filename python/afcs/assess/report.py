@@ -15,7 +15,7 @@ import math
 import time
 from pathlib import Path
 
-from .criteria import _with_unit
+from .criteria import with_unit
 
 _STYLE = """
 body { font: 14px/1.4 system-ui, sans-serif; margin: 2em auto; max-width: 70em; color: #222; }
@@ -93,8 +93,8 @@ def write_report(folder, result, scenario=None, figures=()):
     for v in result.verdicts:
         mark = "PASS" if v.passed else "FAIL"
         parts.append(f"<tr><td>{e(v.name)}</td><td class='{mark.lower()}'>{mark}</td><td>{e(v.metric)}</td>"
-                     f"<td class='num'>{e(_with_unit(v.value, v.unit))}</td>"
-                     f"<td>{e(v.op)} {e(_with_unit(v.threshold, v.unit))}</td>"
+                     f"<td class='num'>{e(with_unit(v.value, v.unit))}</td>"
+                     f"<td>{e(v.op)} {e(with_unit(v.threshold, v.unit))}</td>"
                      f"<td>{e(v.description)}</td></tr>")
     if not result.verdicts:
         parts.append("<tr><td colspan='6'>no criteria</td></tr>")

@@ -103,8 +103,8 @@ def controller(gain, zeros=(), poles=(), integrators=0, complex_zeros=(), comple
     8.855
     """
     gain = check_real("gain", gain, "", -GAIN_LIMIT, GAIN_LIMIT)
-    if isinstance(integrators, bool) or not float(integrators).is_integer() \
-            or not 0 <= integrators <= MAX_INTEGRATORS:
+    if isinstance(integrators, bool) or not isinstance(integrators, (int, float)) \
+            or not float(integrators).is_integer() or not 0 <= integrators <= MAX_INTEGRATORS:
         raise ParameterError(f"integrators = {integrators!r}: a whole number from 0 to {MAX_INTEGRATORS}")
     g = control.tf([gain], [1.0])
     for z in zeros:
