@@ -118,7 +118,8 @@ def test_the_load_figure_draws_its_attitude_without_wrap_jumps():
 
     import pandas as pd
 
-    from afcs.plots.helicopter import continuous_deg, load_plot
+    from afcs.plots.angles import continuous_deg
+    from afcs.plots.helicopter import load_plot
 
     t = np.linspace(0.0, 10.0, 501)
     psi = np.mod(0.01 * np.sin(t), 2 * np.pi)                    # 0..360 wrap at each crossing
@@ -157,3 +158,21 @@ def test_force_touches_only_run_folders(tmp_path, capsys):
     (tmp_path / "notes.png").write_bytes(b"a figure of mine")
     assert main(["run", "qballx4-square", "--no-progress", "--out", str(tmp_path), "--force"]) == 0
     assert (tmp_path / "notes.png").read_bytes() == b"a figure of mine"
+
+
+def test_case_figures_draw_a_heading_through_north_without_a_two_pi_jump():
+    from types import SimpleNamespace
+
+    import pandas as pd
+
+    from afcs.plots.quadrotor import cases_time_plot
+
+    t = np.linspace(0.0, 5.0, 251)
+    df = pd.DataFrame({"t": t, "psi": np.mod(0.02 * np.sin(2 * t), 2 * np.pi), "x": t})
+    case = SimpleNamespace(timeseries=df)
+    result = SimpleNamespace(cases={"a": case, "b": case}, sim=SimpleNamespace(events=[]), scenario="s")
+    fig = cases_time_plot(result, ["x", "psi"])
+    for line in fig.axes[1].lines:
+        y = np.asarray(line.get_ydata())
+        assert np.max(np.abs(y)) < 2.0 and np.max(np.abs(np.diff(y))) < 0.5     # about 0 deg, no jump
+    assert np.array_equal(fig.axes[0].lines[0].get_ydata(), t)                  # other columns as they are

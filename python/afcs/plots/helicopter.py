@@ -10,14 +10,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def continuous_deg(angle_rad):
-    """An Euler angle (rad) in degrees without the jumps of its +-180 deg wrap, starting in (-180, 180]:
-    a heading through north, or a roll about +-180 deg, drawn as the motion it is."""
-    y = np.degrees(np.unwrap(np.asarray(angle_rad, dtype=float)))
-    if len(y):
-        y -= 360.0 * np.ceil((y[0] - 180.0) / 360.0)
-    return y
+from .angles import continuous_deg, is_euler  # noqa: E402
 
 
 def _stack(result, rows, title):
@@ -26,7 +19,7 @@ def _stack(result, rows, title):
     axes = axes[:, 0]
     for ax, (label, cols) in zip(axes, rows):
         for col, name, scale in cols:
-            angle = scale == np.degrees(1.0) and col.rsplit("_", 1)[-1] in ("phi", "theta", "psi")
+            angle = scale == np.degrees(1.0) and is_euler(col)
             ax.plot(df["t"], continuous_deg(df[col]) if angle else df[col] * scale, lw=1.1, label=name)
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)

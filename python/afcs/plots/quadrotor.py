@@ -12,6 +12,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from .angles import continuous_deg, is_euler  # noqa: E402
+
 
 def _mark_events(ax, result):
     for ev in getattr(result.sim, "events", []):
@@ -115,7 +117,8 @@ def cases_time_plot(result, columns, cases=None, reference=None, scale=1.0, ylab
     reference : sequence of str, optional
         Reference column drawn dashed for each row (from the first case).
     scale : float
-        Multiplier for display (e.g. 100 for cm).
+        Multiplier for display (e.g. 100 for cm); Euler angles (phi, theta, psi) are drawn in degrees,
+        continuous, whatever `scale`.
     ylabels : sequence of str, optional
     """
     names = list(cases or result.cases)
@@ -126,7 +129,9 @@ def cases_time_plot(result, columns, cases=None, reference=None, scale=1.0, ylab
             ax.plot(df0["t"], df0[reference[k]] * scale, "k--", lw=1, label="reference")
         for name in names:
             df = result.cases[name].timeseries
-            ax.plot(df["t"], df[col] * scale, lw=1.1, label=name)
+            # an Euler angle in degrees, continuous (the MPC's heading jumped 0 to 2 pi)
+            y = continuous_deg(df[col]) if is_euler(col) else df[col] * scale
+            ax.plot(df["t"], y, lw=1.1, label=name)
         ax.set_ylabel(ylabels[k] if ylabels else col)
         ax.grid(True, alpha=0.3)
         _mark_events(ax, result)

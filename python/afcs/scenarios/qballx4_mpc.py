@@ -108,7 +108,7 @@ class MPCFaultScenario(Scenario):
         from ..plots.quadrotor import cases_time_plot
 
         return {"states": cases_time_plot(result, ["x", "y", "h", "psi"], ylabels=["north x [m]", "east y [m]",
-                                                                                   "height [m]", "heading [rad]"]),
+                                                                                   "height [m]", "heading [deg]"]),
                 "alpha": cases_time_plot(result, ["alpha1", "alpha2", "alpha3", "alpha4"], cases=["estimated"],
                                          ylabels=["alpha 1", "alpha 2", "alpha 3", "alpha 4"])}
 
