@@ -112,8 +112,9 @@ def test_make_demo_overlays_the_runs_it_compares_and_says_what_the_fault_is(tmp_
         assert (tmp_path / "demo" / f"loss-{loss}" / "report.html").is_file()
 
 
-def test_the_load_figure_draws_its_attitude_without_wrap_jumps():
-    """A container hanging still at a heading through north and a roll about 180 deg: flat lines."""
+def test_the_load_figure_draws_its_attitude_without_wrap_jumps_or_gimbal_lock_flips():
+    """A container hanging still: first level at a heading through north, then nose-down at the
+    gimbal lock, where JSBSim's roll and yaw flip by 180 deg together. Its figure shows flat lines."""
     from types import SimpleNamespace
 
     import pandas as pd
@@ -121,14 +122,20 @@ def test_the_load_figure_draws_its_attitude_without_wrap_jumps():
     from afcs.plots.angles import continuous_deg
     from afcs.plots.helicopter import load_plot
 
-    t = np.linspace(0.0, 10.0, 501)
-    psi = np.mod(0.01 * np.sin(t), 2 * np.pi)                    # 0..360 wrap at each crossing
-    phi = np.where(np.sin(3 * t) > 0, np.pi - 0.001, -np.pi + 0.001)   # +-180 flips
-    df = pd.DataFrame({"t": t, "load_psi": psi, "load_phi": phi, "load_theta": 0.02 * np.ones_like(t)})
+    t = np.linspace(0.0, 20.0, 1001)
+    level = t < 10.0
+    flip = np.sin(3 * t) > 0
+    psi = np.where(level, np.mod(0.01 * np.sin(t), 2 * np.pi), np.where(flip, 0.3 + np.pi, 0.3))
+    phi = np.where(level, 0.0, np.where(flip, 0.1 - np.pi, 0.1))          # roll and yaw flip together
+    theta = np.where(level, 0.02, -np.pi / 2 + 1e-6)
+    df = pd.DataFrame({"t": t, "load_psi": psi, "load_phi": phi, "load_theta": theta})
     fig = load_plot(SimpleNamespace(timeseries=df, scenario="ch47-cable-failure"))
-    for line in fig.axes[0].lines[:3]:
-        y = np.asarray(line.get_ydata())
-        assert np.max(np.abs(np.diff(y))) < 1.0, line.get_label()     # no jump of 360 deg
+    for ax in fig.axes[:2]:
+        for line in [ln for ln in ax.lines if len(ln.get_xdata()) == len(t)]:      # the traces
+            y = np.asarray(line.get_xydata())[:, 1]
+            jumps = np.abs(np.diff(y))[1:]
+            # one step where the level part meets the hanging part; nowhere a flip
+            assert np.sort(jumps)[-2] < 1.0, line.get_label()
     assert continuous_deg([6.2, 6.28, 0.01])[0] == pytest.approx(np.degrees(6.2) - 360.0)
 
 

@@ -57,11 +57,66 @@ def afcs_plot(result):
     ], f"{result.scenario}: longitudinal AFCS, {result.parameters['speed_kt']:g} kt")
 
 
+def load_axes(phi, theta, psi):
+    """The container's attitude without the Euler angles' gimbal lock, in degrees.
+
+    Hanging from the rear slings after a front-hook failure it pitches to
+    about -90 deg. There the Euler roll and yaw flip by 180 deg together (only
+    their sum is defined), and the container looks as if it tumbles. These
+    three angles stay defined:
+
+    * the long (x) axis's elevation above the horizontal;
+    * the lateral (y) axis's elevation, i.e. its bank;
+    * the heading of the lateral axis, continuous.
+
+    Parameters
+    ----------
+    phi, theta, psi : array_like
+        Euler angles, rad.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(long_elevation, lateral_elevation, lateral_heading)``, deg.
+
+    Examples
+    --------
+    >>> a = load_axes([0.3], [-1.5], [0.2])
+    >>> b = load_axes([0.3 + np.pi], [np.pi + 1.5], [0.2 + np.pi])   # the same attitude, other Euler angles
+    >>> all(abs(float(x[0] - y[0])) < 1e-9 for x, y in zip(a, b))
+    True
+    """
+    phi, theta, psi = (np.asarray(x, dtype=float) for x in (phi, theta, psi))
+    x_down = -np.sin(theta)                                          # body x axis, NED down component
+    y_n = np.sin(phi) * np.sin(theta) * np.cos(psi) - np.cos(phi) * np.sin(psi)
+    y_e = np.sin(phi) * np.sin(theta) * np.sin(psi) + np.cos(phi) * np.cos(psi)
+    y_down = np.sin(phi) * np.cos(theta)
+    long_el = np.degrees(np.arcsin(np.clip(-x_down, -1.0, 1.0)))
+    lat_el = np.degrees(np.arcsin(np.clip(-y_down, -1.0, 1.0)))
+    return long_el, lat_el, continuous_deg(np.arctan2(y_e, y_n))
+
+
 def load_plot(result):
-    """Container attitudes after the failure (Fig. 11 style)."""
-    d = np.degrees(1.0)
-    return _stack(result, [("load attitude [deg]", [("load_theta", "pitch", d), ("load_phi", "roll", d),
-                                                    ("load_psi", "yaw", d)])], f"{result.scenario}: the load")
+    """Container attitude (Fig. 11 style): the elevations of its long and lateral axes and the heading of
+    its lateral axis, which stay defined where the Euler angles lock (hanging nose-down at -90 deg)."""
+    df = result.timeseries
+    long_el, lat_el, heading = load_axes(df["load_phi"], df["load_theta"], df["load_psi"])
+    fig, axes = plt.subplots(2, 1, figsize=(7.0, 4.6), sharex=True)
+    axes[0].plot(df["t"], long_el, lw=1.1, label="long axis above the horizontal")
+    axes[0].plot(df["t"], lat_el, lw=1.1, label="lateral axis above the horizontal (bank)")
+    axes[0].set_ylabel("elevation [deg]")
+    axes[1].plot(df["t"], heading, lw=1.1, color="C2", label="heading of the lateral axis")
+    axes[1].set_ylabel("heading [deg]")
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=7)
+        ax.axvline(26.0, color="tab:red", lw=0.8, ls="--")
+    axes[0].annotate("front hook fails", (26.0, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
+                     textcoords="offset points", fontsize=7, color="tab:red")
+    axes[-1].set_xlabel("time [s]")
+    axes[0].set_title(f"{result.scenario}: the load's attitude", fontsize=10)
+    fig.tight_layout()
+    return fig
 
 
 def envelope_plot(table, points):
@@ -114,4 +169,4 @@ def envelope_plot(table, points):
     return fig
 
 
-__all__ = ["envelope_plot", "failure_plot", "load_plot"]
+__all__ = ["envelope_plot", "failure_plot", "load_axes", "load_plot"]
