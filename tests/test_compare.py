@@ -183,3 +183,20 @@ def test_case_figures_draw_a_heading_through_north_without_a_two_pi_jump():
         y = np.asarray(line.get_ydata())
         assert np.max(np.abs(y)) < 2.0 and np.max(np.abs(np.diff(y))) < 0.5     # about 0 deg, no jump
     assert np.array_equal(fig.axes[0].lines[0].get_ydata(), t)                  # other columns as they are
+
+
+def test_tracks_mark_their_start_and_where_a_condition_stopped_them():
+    from types import SimpleNamespace
+
+    import pandas as pd
+
+    from afcs.plots.quadrotor import track_plot
+
+    df = pd.DataFrame({"t": [0.0, 1.0, 2.0], "x": [0.0, 0.5, 0.9], "y": [0.0, 0.1, 0.2],
+                       "x_ref": [0.0, 0.5, 1.0], "y_ref": [0.0, 0.0, 0.0]})
+    for reason, marker, label in (("completed", "s", "end"),
+                                  ("ground-impact: touched down at 3.78 m/s", "X", "stopped: ground-impact")):
+        ax = track_plot(SimpleNamespace(timeseries=df, reason=reason, scenario="s")).axes[0]
+        lines = {ln.get_label(): ln for ln in ax.lines}
+        assert list(lines["start"].get_xydata()[0]) == [0.0, 0.0]
+        assert lines[label].get_marker() == marker and list(lines[label].get_xydata()[0]) == [0.2, 0.9]

@@ -23,9 +23,15 @@ def _mark_events(ax, result):
                         color="tab:red", ha="left", va="top", rotation=90)
 
 
-def _draw_track(ax, df):
+def _draw_track(ax, df, reason="completed"):
+    """The path against the reference, with its start, and its end or where a condition stopped it."""
     ax.plot(df["y_ref"], df["x_ref"], "k--", lw=1, label="reference")
     ax.plot(df["y"], df["x"], "tab:blue", lw=1.2, label="Qball-X4")
+    if len(df):
+        ax.plot(df["y"].iloc[0], df["x"].iloc[0], "o", color="tab:green", ms=5, label="start")
+        stopped = reason != "completed"
+        ax.plot(df["y"].iloc[-1], df["x"].iloc[-1], "X" if stopped else "s", color="tab:red" if stopped else "k",
+                ms=7 if stopped else 4, label=f"stopped: {reason.split(':')[0]}" if stopped else "end")
     ax.set_xlabel("east y [m]")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
@@ -34,7 +40,7 @@ def _draw_track(ax, df):
 def track_plot(result):
     """Path in the horizontal plane against the reference (book Fig. 6 style)."""
     fig, ax = plt.subplots(figsize=(4.5, 4.5))
-    _draw_track(ax, result.timeseries)
+    _draw_track(ax, result.timeseries, getattr(result, "reason", "completed"))
     ax.set_ylabel("north x [m]")
     ax.legend(loc="best", fontsize=8)
     ax.set_title(result.scenario)
@@ -98,7 +104,7 @@ def cases_track_plot(result, cases=None):
     names = list(cases or result.cases)
     fig, axs = plt.subplots(1, len(names), figsize=(3.4 * len(names), 3.6), squeeze=False)
     for ax, name in zip(axs[0], names):
-        _draw_track(ax, result.cases[name].timeseries)
+        _draw_track(ax, result.cases[name].timeseries, getattr(result.cases[name], "reason", "completed"))
         ax.set_title(name, fontsize=9)
     axs[0][0].set_ylabel("north x [m]")
     axs[0][0].legend(loc="best", fontsize=7)
