@@ -342,30 +342,62 @@ def _qft_call(fn, *args, **kwargs):
     return out
 
 
+def _inside(x, lo, hi, open_lo=False, open_hi=False):
+    """Whether `x` is a finite real in the range: the documented domain of a QFT input."""
+    try:
+        v = float(x)
+    except OverflowError:
+        return False
+    if not math.isfinite(v):
+        return False
+    return (v > lo if open_lo else v >= lo) and (v < hi if open_hi else v <= hi)
+
+
+def _corner_ok(w):
+    return _inside(w, -1e9, 1e9) and abs(float(w)) >= 1e-6
+
+
+def _built(fn, *args, **kwargs):
+    """True when `fn(...)` built a result (all its numbers finite, asserted), False when it refused
+    with ParameterError; anything else propagates and fails the test."""
+    return _qft_call(fn, *args, **kwargs) is not None
+
+
 @bounded(150)
 @given(st.lists(NUMBERS, min_size=7, max_size=7), st.integers(-3, 5))
 def test_qft_compensator_elements_are_built_or_refused(x, integrators):
+    """Built exactly when every input is in its documented domain (corner frequencies 1e-6 to 1e9
+    rad/s either sign, |damping| <= 100, |gain| <= 1e12, 0-4 integrators), refused otherwise."""
     from afcs.design.qft import shaping
 
     gain, z, p, wz, zz, wp, zp = x
-    _qft_call(shaping.controller, gain, zeros=(z,), poles=(p,), integrators=integrators,
-              complex_zeros=((wz, zz),), complex_poles=((wp, zp),))
-    _qft_call(shaping.lead_lag, z, p)
-    _qft_call(shaping.complex_pole, wp, zp)
+    pair_ok = [_inside(w, 1e-6, 1e9) and _inside(d, -100.0, 100.0) for w, d in ((wz, zz), (wp, zp))]
+    valid = _inside(gain, -1e12, 1e12) and _corner_ok(z) and _corner_ok(p) and all(pair_ok) \
+        and 0 <= integrators <= 4
+    assert _built(shaping.controller, gain, zeros=(z,), poles=(p,), integrators=integrators,
+                  complex_zeros=((wz, zz),), complex_poles=((wp, zp),)) == valid
+    assert _built(shaping.lead_lag, z, p) == (_corner_ok(z) and _corner_ok(p))
+    assert _built(shaping.complex_pole, wp, zp) == pair_ok[1]
 
 
 @bounded(150)
 @given(st.lists(NUMBERS, min_size=5, max_size=5))
 def test_qft_specs_and_tracking_models_are_built_or_refused(x):
+    """Built exactly when the inputs are in their documented domains, refused otherwise."""
     from afcs.design.qft import specs
 
     mu, overshoot, settling, zero, lower = x
-    _qft_call(specs.stability_margins, mu)
-    _qft_call(specs.RobustStability, mu)
-    _qft_call(specs.damping_for_overshoot, overshoot)
-    _qft_call(specs.tracking_models, overshoot, settling, zero=zero, lower_pole=lower, lower_extra=(lower,))
+    mu_ok = _inside(mu, 0.5, 1e6, open_lo=True)
+    assert _built(specs.stability_margins, mu) == mu_ok
+    assert _built(specs.RobustStability, mu) == mu_ok
+    overshoot_ok = _inside(overshoot, 0.0, 1.0, open_lo=True, open_hi=True)
+    assert _built(specs.damping_for_overshoot, overshoot) == overshoot_ok
+    tracking_ok = overshoot_ok and _inside(settling, 1e-3, 1e6) and _inside(zero, 1e-6, 1e9) \
+        and _inside(lower, 1e-6, 1e9)
+    assert _built(specs.tracking_models, overshoot, settling, zero=zero, lower_pole=lower,
+                  lower_extra=(lower,)) == tracking_ok
     for cls in (specs.OutputDisturbance, specs.InputDisturbance, specs.ControlEffort):
-        _qft_call(cls, mu)
+        assert _built(cls, mu) == _inside(mu, 0.0, math.inf, open_lo=True)
 
 
 @pytest.fixture(scope="module")

@@ -8,7 +8,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from .angles import continuous_deg  # noqa: E402
 
 
 def overlay_plot(comparison, signals, units=None, title=None, events=()):
@@ -36,10 +36,8 @@ def overlay_plot(comparison, signals, units=None, title=None, events=()):
         for run in comparison.runs:
             ts = run.timeseries
             y = ts[sig].to_numpy(dtype=float) * scale
-            if unit == "rad" and len(y):
-                # a heading drawn without 360 deg jumps, starting in (-180, 180]
-                y = np.degrees(np.unwrap(np.radians(y)))
-                y -= 360.0 * np.ceil((y[0] - 180.0) / 360.0)
+            if unit == "rad":
+                y = continuous_deg(ts[sig].to_numpy(dtype=float))     # a heading without 360 deg jumps
             ax.plot(ts["t"], y, lw=1.0, label=run.label)
         for t_ev, label in events:
             ax.axvline(t_ev, color="tab:red", lw=0.8, ls="--")

@@ -78,7 +78,7 @@ def attitude_plot(result):
     df = result.timeseries
     return _against_reference(result, [("roll [deg]", np.degrees(df["phi"]), np.degrees(df["phi_cmd"])),
                                        ("pitch [deg]", np.degrees(df["theta"]), np.degrees(df["theta_cmd"])),
-                                       ("heading [deg]", np.degrees(np.unwrap((df["psi"] + np.pi) % (2 * np.pi) - np.pi)), None)])
+                                       ("heading [deg]", continuous_deg(df["psi"]), None)])
 
 
 def motor_plot(result):

@@ -311,7 +311,7 @@ class CoupledSimulation:
                 sample = k % every == 0
                 # conditions on every sample, and between samples when a watched signal leaves its envelope
                 stop = self._check(checks, t) if sample or (
-                    watch and not all(lo < b.read() < hi for b, lo, hi in watch)) else None
+                    watch and not all(lo < g() * sc + o < hi for g, sc, o, lo, hi in watch)) else None
                 if sample or stop:        # the instant a condition fired ends the record
                     hp, he, _, _ = _state(self.heli.fdm, ref)
                     lp, le, _, _ = _state(self.load.fdm, ref)
@@ -346,16 +346,12 @@ class CoupledSimulation:
         return pd.DataFrame(rows, columns=cols)
 
     def _checks(self):
-        """Per body: (label, watched (bound signal, low, high), [(condition, bound signals)])."""
+        """Per body: (label, watched (getter, scale, offset, low, high) as Simulation watches them,
+        [(condition, bound signals)])."""
         out = []
         for label, sim in (("helicopter", self.heli), ("load", self.load)):
             conds = [(c, [sim._bind(n) for n in c.signals]) for c in sim._conditions]
-            bounds = {}
-            for c in sim._conditions:
-                for name, (lo, hi) in (c.envelope() or {}).items():
-                    a, b = bounds.get(name, (-math.inf, math.inf))
-                    bounds[name] = (max(a, lo), min(b, hi))
-            out.append((label, [(sim._bind(n), lo, hi) for n, (lo, hi) in bounds.items()], conds))
+            out.append((label, sim._watch(sim._conditions)[0], conds))
         return out
 
     @staticmethod

@@ -266,7 +266,7 @@ def tracking_models(overshoot, settling_time, zero=None, lower_pole=None, lower_
     overshoot : float
         Allowed peak overshoot, fraction.
     settling_time : float
-        Allowed settling time, s.
+        Allowed settling time, s (1 ms to 1e6 s).
     zero : float, optional
         Zero of T_RU, rad/s (positive: at s = -zero).
     lower_pole : float, optional
@@ -281,7 +281,8 @@ def tracking_models(overshoot, settling_time, zero=None, lower_pole=None, lower_
     tuple of control.TransferFunction
         ``(T_RU, T_RL)``.
     """
-    settling_time = check_real("settling time", settling_time, "s", 0.0, 1e6, open_low=True)
+    # from 1 ms: a shorter one puts wn^2 beyond what a float holds
+    settling_time = check_real("settling time", settling_time, "s", 1e-3, 1e6)
     settle_factor = check_real("settle factor", settle_factor, "", 0.0, 100.0, open_low=True)
     if zero is not None:
         zero = check_real("zero of T_RU", zero, "rad/s", 1e-6, 1e9)
