@@ -269,11 +269,13 @@ def test_list_is_a_short_table_and_show_gives_one_in_full(tmp_path, capsys, monk
     text = capsys.readouterr().out
     assert "fault_time       10.0       s      [0, 10000]" in text and "docs/vehicles/QballX4.md" in text
     assert "listed here once it has run" in text
+    assert "airborne: min_height_above_rest_m >= 0.2 m" in text and "track.png" in text
     assert main(["run", "qballx4-square", "-p", "loss=0.18", "--no-progress"]) == 0
     capsys.readouterr()
     assert main(["show", "qballx4-square"]) == 0
     text = capsys.readouterr().out
-    assert "PASS  airborne: min_height_m >= 0.45" in text and "track.png" in text and "the run took" in text
+    assert "PASS  airborne: min_height_above_rest_m = " in text and "the run took" in text
+    assert "    min_height_m " in text and "figures: attitude.png, motors.png" in text
     assert main(["show", "CH47"]) == 0
     text = capsys.readouterr().out
     assert "collective" in text and "failure channels: none" in text and "ch47-cable-failure" in text
@@ -288,6 +290,14 @@ def test_progress_into_a_log_is_a_few_named_lines_not_bar_redraws(tmp_path):
     lines = [ln for ln in p.stderr.splitlines() if "qballx4-square (simulation" in ln]
     assert "\r" not in p.stderr and 2 <= len(lines) <= 5, p.stderr
     assert "100 %" in lines[-1]
+    assert all("(simulation 1: QballX4, CascadedPID)" in ln for ln in lines), lines   # what it flies
+    p = afcs("run", "qballx4-gspid-thrust-loss", "--out", str(tmp_path / "g"))
+    assert p.returncode == 0, p.stderr
+    # each case names its law and its fault, if any
+    cases = sorted({ln.split("(simulation ")[1].split(")")[0] for ln in p.stderr.splitlines()
+                    if "(simulation " in ln})
+    assert cases == ["1: QballX4, GainScheduledPID", "2: QballX4, GainScheduledPID; 18 % thrust loss at 9 s",
+                     "3: QballX4, GainScheduledPID; 18 % thrust loss at 9 s"], cases
 
 
 def test_printed_numbers_carry_units_and_angles_show_degrees(capsys):

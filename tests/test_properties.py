@@ -184,9 +184,10 @@ def test_pilot_commands_stay_within_the_mapped_ranges(fields, throttle, vehicle)
             if pilot.received:
                 break
             time.sleep(0.002)
-        out = pilot.step(0.0, {c: 0.0 for c in pilot.commands})
+        m = {c: 0.0 if c in pilot.commands else 0.4 for c in pilot.measures}   # the travel properties 0.4 rad
+        out = pilot.step(0.0, m)
         assert pilot.accepted + pilot.rejected == 1
-        for sig, field, _, scale, off in PILOT_MAPS[vehicle]:
+        for (sig, field, _, _, off), scale in zip(PILOT_MAPS[vehicle], pilot.scales(m)):
             if field is None:
                 continue
             lo, hi = sorted((off + scale * FIELD_RANGES[field][0], off + scale * FIELD_RANGES[field][1]))

@@ -456,3 +456,28 @@ def test_each_pilot_map_pitches_rolls_and_yaws_the_way_the_stick_and_pedals_go(v
         plus = _fly_packet(vehicle, pilot_trims, {field: 0.3}, duration)[axis]
         minus = _fly_packet(vehicle, pilot_trims, {field: -0.3}, duration)[axis]
         assert sign * (plus - minus) > 1e-3, (field, plus, minus)     # rad/s, deterministic runs
+
+
+def test_the_fa18aaw_stick_and_pedals_reach_the_surface_stops_the_model_has(pilot_trims):
+    """The map's travel is read from the model: full pull is the stabilator's nose-up stop, full
+    right stick the aileron's, full right pedal the rudder's (nose right: negative in JSBSim), and a
+    stop changed in the model is the stop the pilot reaches."""
+    from afcs.sim import Simulation
+    from afcs.stream import PilotInput, encode_ctrls
+
+    sim = Simulation("FA18AAW", dt=1.0 / 1000.0)
+    sim.set_trim(pilot_trims["FA18AAW"])
+    sim.set("fcs/fa18/rudder-max-rad", 0.3)
+    pilot = PilotInput("FA18AAW", 0, fg_host="127.0.0.1").attach(sim)
+    tx = _sender()
+    tx.sendto(encode_ctrls({"elevator": -1.0, "aileron": 1.0, "rudder": 1.0, "throttle": [0.5]}),
+              ("127.0.0.1", pilot.port))
+    time.sleep(0.05)
+    sim.run(0.01)
+    pilot.close()
+    tx.close()
+    assert pilot.accepted == 1
+    assert sim.get("fcs/stabilator-cmd-rad") == pytest.approx(sim.get("fcs/fa18/stabilator-min-rad"))
+    assert sim.get("fcs/stabilator-cmd-rad") == pytest.approx(-math.radians(24.0))
+    assert sim.get("fcs/aileron-cmd-rad") == pytest.approx(sim.get("fcs/fa18/aileron-max-rad"))
+    assert sim.get("fcs/rudder-cmd-rad") == pytest.approx(-0.3)

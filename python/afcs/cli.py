@@ -215,10 +215,19 @@ def _show_scenario(scenario, campaigns):
     used = [c["name"] for c in campaigns.values() if c["scenario"] == scenario.name]
     if used:
         print(f"\n  campaigns: {', '.join(used)}")
+    params = scenario.resolve()
+    print("\n  criteria (with the defaults; a missing or NaN metric fails):")
+    for c in scenario.criteria(params):
+        print(f"    {c}" + (f"  ({c.description})" if c.description else ""))
+    if not scenario.criteria(params):
+        print("    none")
+    print("\n  figures (NAME.png in the run's folder):")
+    for name in scenario.figure_names(params):
+        print(f"    {name + '.png':<28} {scenario.figure_titles[name]}")
     latest = Path("out") / scenario.name / "latest"
     meta = latest / "metrics.json"
     if not meta.is_file():
-        print(f"\n  metrics, criteria, figures: listed here once it has run (afcs run {scenario.name}),"
+        print(f"\n  metrics and run time: listed here once it has run (afcs run {scenario.name}),"
               f" from {latest}/")
         return 0
     try:
@@ -226,17 +235,21 @@ def _show_scenario(scenario, campaigns):
     except (OSError, ValueError):
         print(f"\n  {meta}: does not read")
         return 0
-    took = info.get("wall_time_s")
-    print(f"\n  from the run in {latest}/ (its parameters: "
-          f"{', '.join(f'{k}={v}' for k, v in info.get('parameters', {}).items())})")
-    print(f"  stopped: {info.get('reason')}" + (f"; the run took {took:.1f} s (start-up and figures aside)" if took else ""))
-    print("  criteria:")
-    for v in info.get("verdicts", []):
-        from .assess.criteria import with_unit
+    from .assess.criteria import unit_of, with_unit
 
-        print(f"    {'PASS' if v['passed'] else 'FAIL'}  {v['name']}: {v['metric']} {v['op']} "
-              f"{with_unit(v['threshold'], v.get('unit', ''))}  ({v.get('description', '')})")
-    print(f"  metrics (units in the names): {', '.join(info.get('metrics', {}))}")
+    took = info.get("wall_time_s")
+    print(f"\n  the latest run, {latest}/ (its parameters: "
+          f"{', '.join(f'{k}={v}' for k, v in info.get('parameters', {}).items())})")
+    print(f"  stopped: {info.get('reason')}"
+          + (f"; the run took {took:.1f} s (start-up and figures aside)" if took else ""))
+    print("  verdicts:")
+    for v in info.get("verdicts", []):
+        unit = v.get("unit", "")
+        print(f"    {'PASS' if v['passed'] else 'FAIL'}  {v['name']}: {v['metric']} = "
+              f"{with_unit(v['value'], unit)} (needs {v['op']} {with_unit(v['threshold'], unit)})")
+    print("  metrics:")
+    for k, x in info.get("metrics", {}).items():
+        print(f"    {k:<44} {with_unit(x, unit_of(k))}")
     figs = sorted(p.name for p in latest.glob("*.png"))
     print(f"  figures: {', '.join(figs) or 'none'}; the page: {latest}/report.html")
     return 0
@@ -285,6 +298,15 @@ class _Progress:
         self._quarter = -1
         self._last = (None, math.inf)       # (total, t) of the previous call
         self._part = 0
+        self._what = ""                     # what the current simulation flies (Simulation.describe)
+
+    def begin(self, what):
+        """A scenario's next simulation starts; `what` says what it flies (vehicle, laws, failures)."""
+        self._what = what
+        self._last = (None, math.inf)
+        if self.bar is not None:
+            self.bar.close()
+            self.bar = None
 
     def __call__(self, t, total):
         if not self.enabled:
@@ -296,13 +318,15 @@ class _Progress:
             q = int(4 * t / total) if total > 0 else 4
             if q > self._quarter:
                 self._quarter = q
-                print(f"afcs: {self.label} (simulation {self._part}): {min(100, 25 * q)} % "
+                what = f": {self._what}" if self._what else ""
+                print(f"afcs: {self.label} (simulation {self._part}{what}): {min(100, 25 * q)} % "
                       f"({t:.1f} of {total:.1f} sim-s)", file=sys.stderr)
             return
         if self.bar is None:
             from tqdm import tqdm
 
-            self.bar = tqdm(total=round(total, 3), unit="sim-s", delay=2.0, leave=False, desc=self.label,
+            desc = f"{self.label} ({self._what})" if self._what else self.label
+            self.bar = tqdm(total=round(total, 3), unit="sim-s", delay=2.0, leave=False, desc=desc,
                             file=sys.stderr, bar_format="{l_bar}{bar}| {n:.1f}/{total:.1f} sim-s")
         self.bar.update(round(t, 3) - self.bar.n)
 

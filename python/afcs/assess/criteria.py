@@ -69,6 +69,14 @@ class Criterion:
         if self.op not in _OPS:
             raise ValueError(f"criterion {self.name}: unknown operator {self.op!r}")
 
+    def to_dict(self):
+        """JSON-ready dict, the unit filled in from the metric's name when not given."""
+        return dict(asdict(self), unit=self.unit or unit_of(self.metric))
+
+    def __str__(self):
+        """``name: metric op threshold unit``, e.g. ``tracking: rms_error_m <= 0.05 m``."""
+        return f"{self.name}: {self.metric} {self.op} {with_unit(self.threshold, self.unit or unit_of(self.metric))}"
+
     def evaluate(self, metrics):
         """Return the :class:`Verdict` for `metrics` (a missing or NaN metric fails)."""
         value = metrics.get(self.metric, math.nan)

@@ -11,6 +11,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .angles import continuous_deg, is_euler  # noqa: E402
+from .marks import events_of, mark_events  # noqa: E402
 
 
 def _stack(result, rows, title):
@@ -25,10 +26,7 @@ def _stack(result, rows, title):
         ax.grid(True, alpha=0.3)
         if len(cols) > 1:
             ax.legend(loc="best", fontsize=7)
-        ax.axvline(26.0, color="tab:red", lw=0.8, ls="--")
-        if ax is axes[0]:
-            ax.annotate("front hook fails", (26.0, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
-                        textcoords="offset points", fontsize=7, color="tab:red")
+    mark_events(axes, events_of(result))
     axes[-1].set_xlabel("time [s]")
     axes[0].set_title(title, fontsize=10)
     fig.tight_layout()
@@ -44,7 +42,7 @@ def failure_plot(result):
         ("attitude [deg]", [("heli_theta", "pitch", d), ("heli_phi", "roll", d)]),
         ("speed [m/s]", [("heli_vt", "airspeed", 1.0)]),
         ("tension [kN]", tcols),
-    ], f"{result.scenario}: {result.parameters['speed_kt']:g} kt, {result.parameters['load_kg']:g} kg, "
+    ], f"{result.parameters['speed_kt']:g} kt, {result.parameters['load_kg']:g} kg, "
        f"{result.parameters['suspension']}-point, {result.parameters['reaction_s']:g} s reaction")
 
 
@@ -54,7 +52,7 @@ def afcs_plot(result):
         ("DASH [cm]", [("afcs.dash", "DASH", 100.0)]),
         ("ILCA [cm]", [("afcs.ilca", "pitch ILCA (SCAS)", 100.0)]),
         ("stick [cm]", [("longitudinal", "longitudinal stick", 100.0)]),
-    ], f"{result.scenario}: longitudinal AFCS, {result.parameters['speed_kt']:g} kt")
+    ], f"{result.parameters['speed_kt']:g} kt, {result.parameters['load_kg']:g} kg")
 
 
 def load_axes(phi, theta, psi):
@@ -110,11 +108,8 @@ def load_plot(result):
     for ax in axes:
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize=7)
-        ax.axvline(26.0, color="tab:red", lw=0.8, ls="--")
-    axes[0].annotate("front hook fails", (26.0, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
-                     textcoords="offset points", fontsize=7, color="tab:red")
+    mark_events(axes, events_of(result))
     axes[-1].set_xlabel("time [s]")
-    axes[0].set_title(f"{result.scenario}: the load's attitude", fontsize=10)
     fig.tight_layout()
     return fig
 

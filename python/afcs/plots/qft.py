@@ -132,7 +132,7 @@ def step_envelope_plot(envelope, responses, ax=None, ylabel="y / r"):
     return fig or ax.figure
 
 
-def lateral_steps_plot(result, t_step):
+def lateral_steps_plot(result, t_step, labels=None):
     """uav-qft-lateral: beta and phi step responses at every flight state in their envelopes.
 
     Parameters
@@ -141,7 +141,10 @@ def lateral_steps_plot(result, t_step):
         The uav-qft-lateral result, one case per flight state and step.
     t_step : float
         Time of the steps in the runs, s.
+    labels : dict, optional
+        Flight state (the case name's first part, ``"s0"``) -> its legend text.
     """
+    labels = labels or {}
     from ..design.lateral import T_RL_BETA, T_RL_PHI, T_RU_BETA, T_RU_PHI
 
     dur = result.parameters["duration"]
@@ -160,8 +163,9 @@ def lateral_steps_plot(result, t_step):
             ts = sim.timeseries
             t = ts["t"].to_numpy() - t_step
             step = math.radians(step_deg)
-            resp[name.split("-")[0]] = (t, (ts[kind] - ts[kind].iloc[0]).to_numpy() / step)
-            cross[name.split("-")[0]] = (t, np.degrees((ts[other] - ts[other].iloc[0]).to_numpy()))
+            state = name.split("-")[0]
+            resp[labels.get(state, state)] = (t, (ts[kind] - ts[kind].iloc[0]).to_numpy() / step)
+            cross[labels.get(state, state)] = (t, np.degrees((ts[other] - ts[other].iloc[0]).to_numpy()))
         step_envelope_plot(env, resp, ax=axes[row, 0], ylabel=f"{kind} / {kind}_c")
         axes[row, 0].set_xlim(0, dur - t_step)
         for lab, (t, y) in cross.items():
@@ -174,8 +178,12 @@ def lateral_steps_plot(result, t_step):
     return fig
 
 
-def initial_condition_plot(result):
-    """uav-qft-initial: beta, phi, p and r from the initial offsets (Figs 28-29)."""
+def initial_condition_plot(result, labels=None):
+    """uav-qft-initial: beta, phi, p and r from the initial offsets (Figs 28-29).
+
+    `labels` maps a flight state (the case name's first part, ``"s0"``) to its legend text.
+    """
+    labels = labels or {}
     fig, axes = plt.subplots(2, 4, figsize=(14, 6), sharex=True)
     for row, kind in enumerate(("phi0", "beta0")):
         for name, sim in result.cases.items():
@@ -183,7 +191,8 @@ def initial_condition_plot(result):
                 continue
             ts = sim.timeseries
             for col, sig in enumerate(("beta", "phi", "r", "p")):
-                axes[row, col].plot(ts["t"], np.degrees(ts[sig]), lw=1, label=name.split("-")[0])
+                state = name.split("-")[0]
+                axes[row, col].plot(ts["t"], np.degrees(ts[sig]), lw=1, label=labels.get(state, state))
         for col, sig in enumerate(("beta [deg]", "phi [deg]", "r [deg/s]", "p [deg/s]")):
             axes[row, col].set_title(f"{sig}, {kind} case", fontsize=9)
             axes[row, col].grid(True, alpha=0.3)

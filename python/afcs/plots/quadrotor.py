@@ -13,25 +13,19 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from .angles import continuous_deg, is_euler  # noqa: E402
+from .marks import events_of, mark_events, mark_track_ends  # noqa: E402
 
 
-def _mark_events(ax, result):
-    for ev in getattr(result.sim, "events", []):
-        ax.axvline(ev.t, color="tab:red", lw=0.8, ls="--")
-        if ev.label:
-            ax.annotate(ev.label, (ev.t, 1.0), xycoords=("data", "axes fraction"), fontsize=7,
-                        color="tab:red", ha="left", va="top", rotation=90)
+def _mark_events(axes, result):
+    """The run's events on every axes, named on the first."""
+    mark_events(axes, events_of(result))
 
 
 def _draw_track(ax, df, reason="completed"):
     """The path against the reference, with its start, and its end or where a condition stopped it."""
     ax.plot(df["y_ref"], df["x_ref"], "k--", lw=1, label="reference")
     ax.plot(df["y"], df["x"], "tab:blue", lw=1.2, label="Qball-X4")
-    if len(df):
-        ax.plot(df["y"].iloc[0], df["x"].iloc[0], "o", color="tab:green", ms=5, label="start")
-        stopped = reason != "completed"
-        ax.plot(df["y"].iloc[-1], df["x"].iloc[-1], "X" if stopped else "s", color="tab:red" if stopped else "k",
-                ms=7 if stopped else 4, label=f"stopped: {reason.split(':')[0]}" if stopped else "end")
+    mark_track_ends(ax, df["y"].to_numpy(), df["x"].to_numpy(), reason)
     ax.set_xlabel("east y [m]")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, alpha=0.3)
@@ -43,7 +37,6 @@ def track_plot(result):
     _draw_track(ax, result.timeseries, getattr(result, "reason", "completed"))
     ax.set_ylabel("north x [m]")
     ax.legend(loc="best", fontsize=8)
-    ax.set_title(result.scenario)
     fig.tight_layout()
     return fig
 
@@ -58,7 +51,7 @@ def _against_reference(result, rows):
         ax.plot(t, measured, "tab:blue", lw=1.2, label="measured")
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-        _mark_events(ax, result)
+    _mark_events(axs, result)
     axs[0].legend(loc="best", fontsize=8)
     axs[-1].set_xlabel("time [s]")
     fig.tight_layout()
@@ -94,7 +87,7 @@ def motor_plot(result):
     for ax in axs:
         ax.grid(True, alpha=0.3)
         ax.legend(loc="best", fontsize=8, ncol=4)
-        _mark_events(ax, result)
+    _mark_events(axs, result)
     fig.tight_layout()
     return fig
 
@@ -108,7 +101,6 @@ def cases_track_plot(result, cases=None):
         ax.set_title(name, fontsize=9)
     axs[0][0].set_ylabel("north x [m]")
     axs[0][0].legend(loc="best", fontsize=7)
-    fig.suptitle(result.scenario, fontsize=10)
     fig.tight_layout()
     return fig
 
@@ -140,9 +132,8 @@ def cases_time_plot(result, columns, cases=None, reference=None, scale=1.0, ylab
             ax.plot(df["t"], y, lw=1.1, label=name)
         ax.set_ylabel(ylabels[k] if ylabels else col)
         ax.grid(True, alpha=0.3)
-        _mark_events(ax, result)
+    _mark_events(axs[:, 0], result)
     axs[0, 0].legend(loc="best", fontsize=7)
     axs[-1, 0].set_xlabel("time [s]")
-    fig.suptitle(result.scenario, fontsize=10)
     fig.tight_layout()
     return fig

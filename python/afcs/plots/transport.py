@@ -15,11 +15,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from ..laws.transport import PHASES  # noqa: E402
+from .marks import event_text, events_of, mark_events, mark_track_ends  # noqa: E402
 
 
 def _title(result):
     reason = result.reason if len(result.reason) <= 60 else result.reason.split(":")[0]
-    return f"{result.scenario}: {reason}"
+    return "reached the threshold" if reason == "completed" else f"stopped: {reason}"
 
 
 def track_plot(result):
@@ -28,11 +29,13 @@ def track_plot(result):
     fig, ax = plt.subplots(figsize=(7.0, 4.0))
     ax.plot(df["along_m"] / 1000.0, df["cross_m"] / 1000.0, "tab:blue", lw=1.2, label=result.scenario)
     ax.axhline(0.0, color="k", lw=0.8, ls="--", label="extended centreline")
-    ax.plot([0.0], [0.0], "ks", ms=5, label="threshold 27")
-    for ev in getattr(result.sim, "events", []):
+    ax.plot([0.0], [0.0], "k^", ms=6, label="threshold 27")
+    mark_track_ends(ax, df["along_m"].to_numpy() / 1000.0, df["cross_m"].to_numpy() / 1000.0, result.reason)
+    for ev in events_of(result):
         row = df.iloc[(df["t"] - ev.t).abs().argmin()]
-        ax.plot(row["along_m"] / 1000.0, row["cross_m"] / 1000.0, "rx", ms=8)
-        ax.annotate(ev.label, (row["along_m"] / 1000.0, row["cross_m"] / 1000.0), fontsize=7, color="tab:red")
+        ax.plot(row["along_m"] / 1000.0, row["cross_m"] / 1000.0, "+", color="tab:red", ms=9, mew=1.5)
+        ax.annotate(event_text(ev), (row["along_m"] / 1000.0, row["cross_m"] / 1000.0), xytext=(4, 4),
+                    textcoords="offset points", fontsize=7, color="tab:red")
     ax.invert_xaxis()
     ax.set_xlabel("distance to the threshold [km]")
     ax.set_ylabel("right of the course [km]")
@@ -62,8 +65,7 @@ def recover_plot(result):
         ax.grid(True, alpha=0.3)
         if len(lines) > 1:
             ax.legend(loc="best", fontsize=7)
-        for ev in getattr(result.sim, "events", []):
-            ax.axvline(ev.t, color="tab:red", lw=0.8, ls="--")
+    mark_events(axes, events_of(result))
     axes[-1].set_yticks(range(len(PHASES)))
     axes[-1].set_yticklabels(PHASES, fontsize=7)
     axes[-1].set_xlabel("time [s]")
@@ -107,8 +109,11 @@ def failure_overlay_plot(failure, runs, fault_time=None):
     for ax, label in zip(axes, ("height [m]", "CAS [kt]", "bank [deg]", "sideslip [deg]")):
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)
-        if fault_time is not None:
-            ax.axvline(fault_time, color="tab:red", lw=0.8, ls="--")
+    if fault_time is not None:
+        from types import SimpleNamespace
+
+        # the failure named on the top row of the time plots
+        mark_events(axes, [SimpleNamespace(t=fault_time, label=failure)], labelled=axes[:2])
     for ax in axes[2:]:
         ax.set_xlabel("time [s]")
     fig.tight_layout()

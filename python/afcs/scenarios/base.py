@@ -136,12 +136,17 @@ class Scenario:
     vehicle : str
     description : str
     parameters : tuple of Parameter
+    figure_titles : dict
+        Figure name -> what it shows (its title when the figure has none).
+        :meth:`figures` returns exactly :meth:`figure_names`, so that a
+        listing (``afcs show``) can say what a run will write before it runs.
     """
 
     name = ""
     vehicle = ""
     description = ""
     parameters = ()
+    figure_titles = {}
 
     def resolve(self, **values):
         """Defaults updated with `values`, each checked; ParameterError on unknown names."""
@@ -161,11 +166,49 @@ class Scenario:
         """Build, run and assess the experiment for resolved `params`."""
         raise TypeError(f"scenario {type(self).__name__} must define simulate()")
 
+    def criteria(self, params):
+        """The criteria a run with resolved `params` is judged by (list of Criterion).
+
+        They depend on the parameters only, never on the run, so that they can be
+        listed before it; :meth:`simulate` evaluates them on its metrics.
+        """
+        return []
+
+    def figure_names(self, params):
+        """Names of the figures a run with resolved `params` draws (all declared ones by default)."""
+        return list(self.figure_titles)
+
     def figures(self, result):
-        """Figures of a result: a dict name -> matplotlib Figure (none by default)."""
+        """Figures of a result: a dict name -> matplotlib Figure, the names of :meth:`figure_names`.
+
+        A figure that has no title of its own above its axes (a suptitle) gets
+        ``"scenario: "`` and its declared one (``figure_titles``).
+        """
+        figs = self.draw(result)
+        expected = self.figure_names(result.parameters)
+        if sorted(figs) != sorted(expected):
+            raise TypeError(f"scenario {self.name} drew figures {sorted(figs)}, declared {sorted(expected)}")
+        for name, fig in figs.items():
+            if not figure_title(fig):
+                fig.suptitle(f"{self.name}: {self.figure_titles[name]}", fontsize=10, wrap=True)
+                if not fig.get_constrained_layout():
+                    fig.tight_layout()      # room for it above the axes
+        return figs
+
+    def draw(self, result):
+        """Draw the figures of `result` (subclasses; none by default)."""
         return {}
 
     def to_dict(self):
         """JSON-ready description for listings."""
+        params = self.resolve()
         return {"name": self.name, "vehicle": self.vehicle, "description": self.description,
-                "parameters": [p.to_dict() for p in self.parameters]}
+                "parameters": [p.to_dict() for p in self.parameters],
+                "criteria": [c.to_dict() for c in self.criteria(params)],
+                "figures": {n: self.figure_titles[n] for n in self.figure_names(params)}}
+
+
+def figure_title(fig):
+    """The text above a figure's axes (its suptitle), ``""`` when it has none."""
+    sup = getattr(fig, "_suptitle", None)
+    return sup.get_text() if sup is not None else ""

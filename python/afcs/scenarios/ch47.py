@@ -20,7 +20,7 @@ from ..assess import Criterion, evaluate
 from ..errors import ParameterError
 from ..laws.helicopter import PIDPilot
 from ..model.slings import BREAKING_TENSION, DESIGN_LOAD, SlungLoad, suspension
-from ..sim import Simulation
+from ..sim import Event, Simulation
 from ..sim.coupled import CoupledSimulation
 from ..units import G0, KT
 from .base import Parameter, Scenario, ScenarioResult
@@ -123,15 +123,11 @@ class CableFailureScenario(Scenario):
         if params["control"] == "afcs":
             metrics.update(dash_settling(res.timeseries))
         metrics["collective_trim_cm"] = u["fcs/ch47/collective-cm"] * 100.0
-        criteria = [
-            Criterion("ADS-33 Level 3 or better", "ads33_level", "<=", 3,
-                      "transients within ADS-33E-PRF Table III Level 3 limits for 3 s (ch. 6 Table 1)"),
-            Criterion("slings hold", "max_sling_tension_n", "<=", BREAKING_TENSION,
-                      "no sling above its beginning-of-life strength, 7 x 7.6e4 N (ch. 6 section 4)"),
-            Criterion("recovered", "recovered", "==", 1.0, "Level 3 or better and the load still carried"),
-        ]
-        sim = _as_sim(res, self.vehicle, pair.dt)
-        return ScenarioResult(self.name, params, sim, metrics, evaluate(criteria, metrics))
+        marks = [Event(FAIL_TIME, {}, label="front hook fails")]
+        if params["control"] == "afcs":
+            marks.insert(0, Event(AFCS_ON, {}, label="AFCS takes the pitch axis"))
+        sim = _as_sim(res, self.vehicle, pair.dt, marks)
+        return ScenarioResult(self.name, params, sim, metrics, evaluate(self.criteria(params), metrics))
 
     @staticmethod
     def assess(df, slings, broken):
@@ -175,7 +171,25 @@ class CableFailureScenario(Scenario):
             "recovered": float(level <= 3 and carried and not overload),
         }
 
-    def figures(self, result):
+    def criteria(self, params):
+        return [
+            Criterion("ADS-33 Level 3 or better", "ads33_level", "<=", 3,
+                      "transients within ADS-33E-PRF Table III Level 3 limits for 3 s (ch. 6 Table 1)"),
+            Criterion("slings hold", "max_sling_tension_n", "<=", BREAKING_TENSION,
+                      "no sling above its beginning-of-life strength, 7 x 7.6e4 N (ch. 6 section 4)"),
+            Criterion("recovered", "recovered", "==", 1.0, "Level 3 or better and the load still carried"),
+        ]
+
+    figure_titles = {
+        "helicopter": "The CH-47 through the front-hook failure: pitch rate, attitude, airspeed, sling tensions",
+        "load": "The container's attitude: elevations of its long and lateral axes, heading of the lateral one",
+        "afcs": "The longitudinal AFCS: DASH, pitch ILCA and stick",
+    }
+
+    def figure_names(self, params):
+        return ["helicopter", "load"] + (["afcs"] if params["control"] == "afcs" else [])
+
+    def draw(self, result):
         from ..plots.helicopter import afcs_plot, failure_plot, load_plot
 
         figs = {"helicopter": failure_plot(result), "load": load_plot(result)}
@@ -214,10 +228,13 @@ def dash_settling(df, start=0.0, until=AFCS_ON, band=DASH_BAND):
     return {"dash_settled_cm": final * 100.0, "dash_settling_s": settle}
 
 
-def _as_sim(res, vehicle, dt):
+def _as_sim(res, vehicle, dt, events=()):
+    """The coupled run as a SimResult of the helicopter; `events` (what happened when, for the figures)
+    only up to where it stopped."""
     from ..sim.simulation import SimResult
 
-    return SimResult(res.timeseries, res.reason, float(res.timeseries["t"].iloc[-1]), [], vehicle, dt)
+    t_end = float(res.timeseries["t"].iloc[-1])
+    return SimResult(res.timeseries, res.reason, t_end, [e for e in events if e.t <= t_end], vehicle, dt)
 
 
 __all__ = ["ADS33_LIMITS", "CableFailureScenario", "ads33_level", "dash_settling"]

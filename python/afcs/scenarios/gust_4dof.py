@@ -86,15 +86,22 @@ class Gust4DOFScenario(Scenario):
         for key, fit in fits.items():
             cols[f"y_{key if key == 'ortfir' else f'fir{key}'}"] = fit.simulate(uv)
         sim = SimResult(pd.DataFrame(cols), "completed", float(t[-1]), vehicle="4-DOF chain", dt=1.0 / fs)
-        criteria = [Criterion("four-modes", "modes_found", "==", 4, "PolyMAX finds the chain's four modes"),
-                    Criterion("ortfir-beats-fir", "fir_over_ortfir", ">", 1.0,
-                              "8th-order ORTFIR below every FIR order 50-1000 (book: 36.18 / 13.18)")]
-        result = ScenarioResult(self.name, params, sim, metrics, evaluate(criteria, metrics))
+        result = ScenarioResult(self.name, params, sim, metrics, evaluate(self.criteria(params), metrics))
         result.diagram = sd
         result.frf = (f[keep], g[keep])
         return result
 
-    def figures(self, result):
+    def criteria(self, params):
+        return [Criterion("four-modes", "modes_found", "==", 4, "PolyMAX finds the chain's four modes"),
+                Criterion("ortfir-beats-fir", "fir_over_ortfir", ">", 1.0,
+                          "8th-order ORTFIR below every FIR order 50-1000 (book: 36.18 / 13.18)")]
+
+    figure_titles = {
+        "stabilisation": "PolyMAX stabilisation diagram of the 4-DOF chain",
+        "models": "Measured FRF against the ORTFIR and FIR models",
+    }
+
+    def draw(self, result):
         from ..plots.sysid import model_frf_plot, stabilisation_plot
 
         return {"stabilisation": stabilisation_plot(result.diagram, *result.frf),

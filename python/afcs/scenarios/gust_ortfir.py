@@ -349,18 +349,27 @@ class GustORTFIRScenario(Scenario):
         cols["gust_w"] = runs["none"].timeseries["gust_w"].to_numpy()
         cols["lidar"] = runs["none"].timeseries["lidar"].to_numpy()
         sim = SimResult(pd.DataFrame(cols), "completed", runs["ortfir"].t_end, [], "FA18AAW", DT)
-        criteria = [
+        result = ScenarioResult(self.name, params, sim, metrics, evaluate(self.criteria(params), metrics))
+        result.diagram, result.frf = f_sd, f_frf
+        result.secondary = (g_sd, g_frf, g_hat)
+        return result
+
+    def criteria(self, params):
+        return [
             Criterion("ortfir-reduces", "ortfir_wing_fold_reduction", ">=", REDUCTION_TARGET,
                       f"ORTFIR divides the 2-20 Hz wing-fold power by at least {REDUCTION_TARGET:g}"),
             Criterion("ortfir-not-worse", "ortfir_over_fir", ">=", 1.0,
                       "ORTFIR reduces it at least as much as the FIR of the same order"),
         ]
-        result = ScenarioResult(self.name, params, sim, metrics, evaluate(criteria, metrics))
-        result.diagram, result.frf = f_sd, f_frf
-        result.secondary = (g_sd, g_frf, g_hat)
-        return result
 
-    def figures(self, result):
+    figure_titles = {
+        "stabilisation": "PolyMAX stabilisation diagram of the flap-to-wing-fold path",
+        "secondary_stabilisation": "PolyMAX stabilisation diagram of the secondary path",
+        "spectra": "Wing-fold acceleration spectra without, with FIR and with ORTFIR feedforward",
+        "time": "Wing-fold acceleration against time, each case",
+    }
+
+    def draw(self, result):
         from ..plots.sysid import gust_spectra_plot, gust_time_plot, stabilisation_plot
 
         g_sd, g_frf, _ = result.secondary

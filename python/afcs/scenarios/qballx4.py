@@ -150,17 +150,26 @@ class SquareScenario(Scenario):
         metrics = square_metrics(res.timeseries, t_start, t_end, params["fault_time"] if params["loss"] else None)
         metrics["completed"] = 1.0 if res.completed else 0.0
         metrics["hover_pwm"] = geo.hover_pwm
-        criteria = [
+        metrics["min_height_above_rest_m"] = metrics["min_height_m"] - h0
+        return ScenarioResult(self.name, params, res, metrics, evaluate(self.criteria(params), metrics))
+
+    def criteria(self, params):
+        out = [
             Criterion("completed", "completed", "==", 1.0, "no termination condition fired"),
-            Criterion("airborne", "min_height_m", ">=", h0 + 0.2,
+            Criterion("airborne", "min_height_above_rest_m", ">=", 0.2,
                       "stays at least 0.2 m above its resting height while tracking"),
         ]
         if params["loss"] == 0:
-            criteria.append(Criterion("tracking", "rms_error_m", "<=", 0.05,
-                                      "position RMS error under 5 cm fault-free (issue 2)"))
-        return ScenarioResult(self.name, params, res, metrics, evaluate(criteria, metrics))
+            out.append(Criterion("tracking", "rms_error_m", "<=", 0.05,
+                                 "position RMS error under 5 cm fault-free (issue 2)"))
+        return out
 
-    def figures(self, result):
+    figure_titles = {"track": "Track over the ground against the square",
+                     "position": "Position against the reference",
+                     "attitude": "Roll and pitch against their commands, and heading",
+                     "motors": "PWM commands and rotor thrusts"}
+
+    def draw(self, result):
         from ..plots.quadrotor import attitude_plot, motor_plot, position_plot, track_plot
 
         return {"track": track_plot(result), "position": position_plot(result),

@@ -87,17 +87,25 @@ class GSPIDThrustLossScenario(Scenario):
         metrics["switch_delay_s"] = float(sw - tf) if sw is not None else float("nan")
         metrics["error_ratio_delayed_to_immediate"] = (metrics["delayed.rms_error_m"]
                                                        / metrics["immediate.rms_error_m"])
-        criteria = [
+        metrics["min_completed"] = min(metrics[f"{n}.completed"] for n in cases)
+        return ScenarioResult(self.name, params, cases["delayed"], metrics, evaluate(self.criteria(params), metrics),
+                              cases)
+
+    def criteria(self, params):
+        return [
             Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
             Criterion("fault-free tracking", "fault-free.rms_error_m", "<=", 0.05,
                       "the square within 5 cm RMS without the fault"),
             Criterion("the delay costs tracking", "error_ratio_delayed_to_immediate", ">", 1.0,
                       "switching after the FDD delay tracks worse than switching at once (section 4.1)"),
         ]
-        metrics["min_completed"] = min(metrics[f"{n}.completed"] for n in cases)
-        return ScenarioResult(self.name, params, cases["delayed"], metrics, evaluate(criteria, metrics), cases)
 
-    def figures(self, result):
+    figure_titles = {
+        "tracks": "Tracks: fault-free, switching after the FDD delay, switching at once",
+        'height': "Down position and the scheduler's health estimate, each case",
+    }
+
+    def draw(self, result):
         from ..plots.quadrotor import cases_time_plot, cases_track_plot
 
         return {"tracks": cases_track_plot(result),
@@ -171,27 +179,35 @@ class MRACThrustLossScenario(Scenario):
         loss = {m: metrics[f"{m}.max_height_loss_m"] for m in MRAC_METHODS}
         metrics["worst_mrac_to_lqr"] = max(loss[m] for m in ("mit", "mrac", "m-mrac")) / loss["lqr"]
         metrics["cmrac_to_best_other_mrac"] = loss["mrac"] / min(loss["mit"], loss["m-mrac"])
-        criteria = [Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early")]
+        if params["fault"] != "thrust":
+            metrics["cmrac_to_lqr_height"] = loss["mrac"] / loss["lqr"]
+            metrics["cmrac_to_lqr_lateral"] = (metrics["mrac.max_lateral_error_m"]
+                                               / metrics["lqr.max_lateral_error_m"])
+        return ScenarioResult(self.name, params, cases["mrac"], metrics, evaluate(self.criteria(params), metrics),
+                              cases)
+
+    def criteria(self, params):
+        out = [Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early")]
         if params["fault"] == "thrust":
-            criteria += [
+            return out + [
                 Criterion("MRAC beats LQR", "worst_mrac_to_lqr", "<", 1.0,
                           "each MRAC loses less height than the LQR baseline (section 4.2, Fig. 7)"),
                 Criterion("C-MRAC is the best MRAC", "cmrac_to_best_other_mrac", "<", 1.0,
                           "the conventional MRAC loses less height than the MIT rule and the modified MRAC"),
             ]
-        else:
-            metrics["cmrac_to_lqr_height"] = loss["mrac"] / loss["lqr"]
-            metrics["cmrac_to_lqr_lateral"] = (metrics["mrac.max_lateral_error_m"]
-                                               / metrics["lqr.max_lateral_error_m"])
-            criteria += [
-                Criterion("C-MRAC beats LQR in height", "cmrac_to_lqr_height", "<", 1.0,
-                          "with propeller 4 damaged, the C-MRAC holds height better (section 4.2, Fig. 8)"),
-                Criterion("C-MRAC beats LQR sideways", "cmrac_to_lqr_lateral", "<", 1.0,
-                          "and holds position better along y (Fig. 8)"),
-            ]
-        return ScenarioResult(self.name, params, cases["mrac"], metrics, evaluate(criteria, metrics), cases)
+        return out + [
+            Criterion("C-MRAC beats LQR in height", "cmrac_to_lqr_height", "<", 1.0,
+                      "with propeller 4 damaged, the C-MRAC holds height better (section 4.2, Fig. 8)"),
+            Criterion("C-MRAC beats LQR sideways", "cmrac_to_lqr_lateral", "<", 1.0,
+                      "and holds position better along y (Fig. 8)"),
+        ]
 
-    def figures(self, result):
+    figure_titles = {
+        "height": "Height against the reference, each law",
+        "position": "North and east position against the reference, each law",
+    }
+
+    def draw(self, result):
         from ..plots.quadrotor import cases_time_plot
 
         return {"height": cases_time_plot(result, ["z"], reference=["z_ref"], ylabels=["down z [m]"]),
@@ -242,16 +258,24 @@ class SMCSquareScenario(Scenario):
             w = df[(df["t"] >= tf) & (df["t"] <= tf + 3.0)]
             metrics[f"{name}.z_deviation_after_fault_m"] = float((w["z"] - w["z_ref"]).abs().max())
         metrics["min_completed"] = min(metrics["fault-free.completed"], metrics["damaged.completed"])
-        criteria = [
+        return ScenarioResult(self.name, params, cases["damaged"], metrics, evaluate(self.criteria(params), metrics),
+                              cases)
+
+    def criteria(self, params):
+        return [
             Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
             Criterion("tracks the square", "fault-free.rms_error_m", "<=", 0.05, "within 5 cm RMS without the fault"),
             Criterion("tracks it damaged", "damaged.rms_error_m", "<=", 0.05, "and with propeller 4 damaged"),
             Criterion("small height deviation", "damaged.z_deviation_after_fault_m", "<=", self.Z_DEVIATION_LIMIT,
                       "a very small deviation in z at the damage (section 4.3; 5 cm is our reading)"),
         ]
-        return ScenarioResult(self.name, params, cases["damaged"], metrics, evaluate(criteria, metrics), cases)
 
-    def figures(self, result):
+    figure_titles = {
+        "tracks": "Tracks of the square, fault-free and with propeller 4 damaged",
+        "position": "Position against the reference, each case",
+    }
+
+    def draw(self, result):
         from ..plots.quadrotor import cases_time_plot, cases_track_plot
 
         return {"tracks": cases_track_plot(result),
@@ -323,7 +347,11 @@ class BSCCircleScenario(Scenario):
         axes = ("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad")
         metrics["high_to_low_fault_error"] = max(metrics[f"high-fault.rms_{a}"] / metrics[f"low-fault.rms_{a}"]
                                                  for a in axes)
-        criteria = [
+        return ScenarioResult(self.name, params, cases["low-fault"], metrics, evaluate(self.criteria(params), metrics),
+                              cases)
+
+    def criteria(self, params):
+        return [
             Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
             Criterion("the fault shows in z", "low.z_to_xy_increase", ">", 5.0,
                       "with gains (1, 3) the fault grows the RMS z error far more than the x and y errors "
@@ -332,9 +360,13 @@ class BSCCircleScenario(Scenario):
                       "with gains (5, 30) every position and angle error under the fault is smaller "
                       "(Figs 10(c)-(d))"),
         ]
-        return ScenarioResult(self.name, params, cases["low-fault"], metrics, evaluate(criteria, metrics), cases)
 
-    def figures(self, result):
+    figure_titles = {
+        "position-errors": "Position errors, each gain pair with and without the fault",
+        "angle-errors": "Attitude errors, each gain pair with and without the fault",
+    }
+
+    def draw(self, result):
         from ..plots.quadrotor import cases_time_plot
 
         return {"position-errors": cases_time_plot(result, ["err_x", "err_y", "err_z"],

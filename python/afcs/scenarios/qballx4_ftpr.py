@@ -51,6 +51,8 @@ class FTPRScenario(Scenario):
     )
     #: Reached: within this distance of the target at the end (ours).
     REACH_M = 0.1
+    #: A rotor's use of its margin counts as within it up to 1 + this (the plan's solver tolerance).
+    PEAK_TOL = 1e-3
 
     def simulate(self, params, progress=None):
         from ..laws import CascadedPID
@@ -116,23 +118,33 @@ class FTPRScenario(Scenario):
                                                                     + (df["z"] - df["z_ref"]) ** 2).max())
             metrics[f"{name}.completed"] = 1.0 if res.completed else 0.0
         metrics["min_completed"] = min(metrics[f"{n}.completed"] for n in cases)
-        tol = 1e-3
-        criteria = [
+        metrics["replanned_to_nominal_time"] = metrics["tf_replanned_s"] / metrics["tf_nominal_s"]
+        return ScenarioResult(self.name, params, cases["replanned"], metrics, evaluate(self.criteria(params), metrics),
+                              cases)
+
+    def criteria(self, params):
+        return [
             Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
-            Criterion("nominal plan within its limits", "nominal_peak_use", "<=", 1.0 + tol,
+            Criterion("nominal plan within its limits", "nominal_peak_use", "<=", 1.0 + self.PEAK_TOL,
                       "the minimal-time plan keeps every rotor within its margin (eq. 85)"),
-            Criterion("nominal plan breaks the post-fault limits", "nominal_post_fault_peak_use", ">", 1.0 + tol,
+            Criterion("nominal plan breaks the post-fault limits", "nominal_post_fault_peak_use", ">",
+                      1.0 + self.PEAK_TOL,
                       "kept after the fault, it asks rotor 4 for more than (1 - delta) of its margin"),
-            Criterion("re-plan within the post-fault limits", "replanned_peak_use", "<=", 1.0 + tol,
+            Criterion("re-plan within the post-fault limits", "replanned_peak_use", "<=", 1.0 + self.PEAK_TOL,
                       "the re-planned path respects eq. (87)"),
             Criterion("re-planned mission arrives", "replanned.final_error_m", "<=", self.REACH_M,
                       "flown in JSBSim it reaches the target"),
-            Criterion("re-planned mission is longer", "tf_replanned_s", ">", metrics["tf_nominal_s"],
+            Criterion("re-planned mission is longer", "replanned_to_nominal_time", ">", 1.0,
                       "the weaker rotor costs time"),
         ]
-        return ScenarioResult(self.name, params, cases["replanned"], metrics, evaluate(criteria, metrics), cases)
 
-    def figures(self, result):
+    figure_titles = {
+        "tracks": "Tracks of the nominal, faulty and re-planned missions",
+        "position": "North and east position against time, each case",
+        "thrusts": "Rotor thrusts with the fault: nominal plan against the re-planned one",
+    }
+
+    def draw(self, result):
         from ..plots.quadrotor import cases_time_plot, cases_track_plot
 
         return {"tracks": cases_track_plot(result),

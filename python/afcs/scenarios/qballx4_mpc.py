@@ -90,7 +90,11 @@ class MPCFaultScenario(Scenario):
                 last_bad = est[bad, 0].max() if bad.any() else tf
                 metrics["alpha_converged_s"] = float(last_bad - tf)
         metrics["min_completed"] = min(metrics[f"{n}.completed"] for n in cases)
-        criteria = [
+        return ScenarioResult(self.name, params, cases["estimated"], metrics, evaluate(self.criteria(params), metrics),
+                              cases)
+
+    def criteria(self, params):
+        return [
             Criterion("all cases fly", "min_completed", "==", 1.0, "no case stopped early"),
             Criterion("fault-free reaches", "fault-free.final_error_m", "<=", self.REACH_M,
                       "the fault-free NMPC reaches (2, 3, 4) m"),
@@ -102,9 +106,13 @@ class MPCFaultScenario(Scenario):
                       f"every estimated alpha within {self.ALPHA_TOL} of the injected one "
                       f"{self.ALPHA_TIME_S} s after the fault"),
         ]
-        return ScenarioResult(self.name, params, cases["estimated"], metrics, evaluate(criteria, metrics), cases)
 
-    def figures(self, result):
+    figure_titles = {
+        "states": "Position and heading, each case",
+        "alpha": "Estimated rotor effectiveness against time",
+    }
+
+    def draw(self, result):
         from ..plots.quadrotor import cases_time_plot
 
         return {"states": cases_time_plot(result, ["x", "y", "h", "psi"], ylabels=["north x [m]", "east y [m]",

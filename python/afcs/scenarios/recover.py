@@ -327,17 +327,10 @@ class RecoverScenario(Scenario):
         metrics["reached_threshold"] = 1.0 if res.reason == "completed" else 0.0
         for name, (t0, t1) in windows.items():
             metrics[f"{name}.start_s"] = t0
-        verdicts = []
         for phase in PHASES:
-            if phase == "recovery" and plan.fault_time is None:
-                continue
-            metrics[f"{phase}.reached"] = 1.0 if phase in windows else 0.0
-            verdicts.append(Criterion(f"{phase}: reached", f"{phase}.reached", "==", 1.0,
-                                      "the phase is flown").evaluate(metrics))
-            if phase in windows:
-                verdicts += evaluate(RECOVER_CRITERIA[phase], metrics)
-        verdicts.append(Criterion("threshold reached", "reached_threshold", "==", 1.0,
-                                  "no loss-of-control termination before the threshold").evaluate(metrics))
+            if phase != "recovery" or plan.fault_time is not None:
+                metrics[f"{phase}.reached"] = 1.0 if phase in windows else 0.0
+        verdicts = evaluate(self.criteria(None), metrics)
         # one line of the comparison table: phases passed, the failure's transients, identification
         by_phase = {}
         for v in verdicts:
@@ -396,7 +389,23 @@ class RecoverScenario(Scenario):
             out[f"id.{name}.prior"] = float(sum(sg * law.prior[k, j] for k, sg in zip(rows, signs)))
         return out
 
-    def figures(self, result):
+    def criteria(self, params):
+        """Per phase flown (the recovery only with a failure): reached, then its RECOVER criteria;
+        the threshold reached without a loss-of-control termination."""
+        out = []
+        for phase in PHASES:
+            if phase == "recovery" and not self.failure:
+                continue
+            out.append(Criterion(f"{phase}: reached", f"{phase}.reached", "==", 1.0, "the phase is flown"))
+            out += RECOVER_CRITERIA[phase]
+        out.append(Criterion("threshold reached", "reached_threshold", "==", 1.0,
+                             "no loss-of-control termination before the threshold"))
+        return out
+
+    figure_titles = {"track": "Ground track in runway axes, with the failure and the ends",
+                     "recover": "Height, airspeed, bank and ILS deviations against their targets, and the phase"}
+
+    def draw(self, result):
         from ..plots.transport import recover_plot, track_plot
 
         return {"track": track_plot(result), "recover": recover_plot(result)}

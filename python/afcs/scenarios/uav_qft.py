@@ -25,7 +25,7 @@ import numpy as np
 from ..assess import Criterion, evaluate
 from ..design import qft
 from ..errors import ParameterError
-from ..design.lateral import T_RL_BETA, T_RL_PHI, T_RU_BETA, T_RU_PHI, default_design
+from ..design.lateral import FLIGHT_STATES, T_RL_BETA, T_RL_PHI, T_RU_BETA, T_RU_PHI, default_design
 from ..laws.fixedwing import LongitudinalHold
 from ..laws.qft import QFTLateralLaw, step_reference
 from ..sim import Simulation
@@ -84,6 +84,17 @@ def run_case(design, i, duration, beta_ref=0.0, phi_ref=0.0, phi0=0.0, beta0=0.0
                                   "throttle": u["fcs/throttle-cmd-norm"], "theta": st["theta"],
                                   "vt": tr.value("vt")}))
     return sim.run(duration, record_hz=100.0, progress=progress)
+
+
+def state_labels(states=FLIGHT_STATES):
+    """Legend text of each flight state's cases: ``{"s0": "s0: 18 m/s, 300 m", ...}``.
+
+    Examples
+    --------
+    >>> state_labels(((18.0, 300.0),))
+    {'s0': 's0: 18 m/s at 300 m'}
+    """
+    return {f"s{i}": f"s{i}: {v:g} m/s at {h:g} m" for i, (v, h) in enumerate(states)}
 
 
 def _states(param, n):
@@ -145,24 +156,29 @@ class LateralStepScenario(Scenario):
                 worst[f"{kind}_violation"] = max(worst[f"{kind}_violation"], viol)
                 worst[f"{other}_coupling"] = max(worst[f"{other}_coupling"], float(yo.max()))
         metrics.update({f"worst_{k}": float(v) for k, v in worst.items()})
-        criteria = []
-        if db:
-            criteria += [Criterion("beta-envelope", "worst_beta_violation", "<=", ENVELOPE_RESOLUTION,
-                                   "beta / beta_c within the T_RL..T_RU step envelope (eqs 42, 44)"),
-                         Criterion("beta-to-phi", "worst_phi_coupling", "<=", COUPLING_TOLERANCE,
-                                   "|phi| per |beta_c| (rad/rad)")]
-        if dp:
-            criteria += [Criterion("phi-envelope", "worst_phi_violation", "<=", ENVELOPE_RESOLUTION,
-                                   "phi / phi_c within the T_RL..T_RU step envelope (eq. 47 and ours)"),
-                         Criterion("phi-to-beta", "worst_beta_coupling", "<=", COUPLING_TOLERANCE,
-                                   "|beta| per |phi_c| (rad/rad)")]
         headline = next(iter(cases.values()))
-        return ScenarioResult(self.name, params, headline, metrics, evaluate(criteria, metrics), cases)
+        return ScenarioResult(self.name, params, headline, metrics, evaluate(self.criteria(params), metrics), cases)
 
-    def figures(self, result):
+    def criteria(self, params):
+        out = []
+        if params["beta_step_deg"]:
+            out += [Criterion("beta-envelope", "worst_beta_violation", "<=", ENVELOPE_RESOLUTION,
+                              "beta / beta_c within the T_RL..T_RU step envelope (eqs 42, 44)"),
+                    Criterion("beta-to-phi", "worst_phi_coupling", "<=", COUPLING_TOLERANCE,
+                              "|phi| per |beta_c| (rad/rad)")]
+        if params["phi_step_deg"]:
+            out += [Criterion("phi-envelope", "worst_phi_violation", "<=", ENVELOPE_RESOLUTION,
+                              "phi / phi_c within the T_RL..T_RU step envelope (eq. 47 and ours)"),
+                    Criterion("phi-to-beta", "worst_beta_coupling", "<=", COUPLING_TOLERANCE,
+                              "|beta| per |phi_c| (rad/rad)")]
+        return out
+
+    figure_titles = {"steps": "beta and phi steps at each flight state against the tracking envelopes"}
+
+    def draw(self, result):
         from ..plots.qft import lateral_steps_plot
 
-        return {"steps": lateral_steps_plot(result, T_STEP)}
+        return {"steps": lateral_steps_plot(result, T_STEP, state_labels())}
 
 
 class InitialConditionScenario(Scenario):
@@ -182,7 +198,7 @@ class InitialConditionScenario(Scenario):
     def simulate(self, params, progress=None):
         design = default_design()
         p0, b0 = math.radians(params["phi0_deg"]), math.radians(params["beta0_deg"])
-        metrics, cases, criteria = {}, {}, []
+        metrics, cases = {}, {}
         worst = {}
         for i in _states(params["states"], len(design.plants)):
             for kind, x0, (band, t_set) in (("phi", p0, PHI_SETTLING), ("beta", b0, BETA_SETTLING)):
@@ -210,23 +226,29 @@ class InitialConditionScenario(Scenario):
                                                    metrics[f"s{i}_{kind}0_settling_s"])
                 worst[f"{other}_per_{kind}0"] = max(worst.get(f"{other}_per_{kind}0", 0.0), float(yo.max()))
         metrics.update({f"worst_{k}": float(v) for k, v in worst.items()})
-        if p0:
-            criteria += [Criterion("phi-settles", "worst_phi0_settling_s", "<=", PHI_SETTLING[1],
-                                   f"phi within {PHI_SETTLING[0]:.0%} of phi0 by the 12 s spec"),
-                         Criterion("phi0-to-beta", "worst_beta_per_phi0", "<=", COUPLING_TOLERANCE,
-                                   "|beta| per |phi0| (rad/rad)")]
-        if b0:
-            criteria += [Criterion("beta-settles", "worst_beta0_settling_s", "<=", BETA_SETTLING[1],
-                                   f"beta within {BETA_SETTLING[0]:.0%} of beta0 by the 6 s spec"),
-                         Criterion("beta0-to-phi", "worst_phi_per_beta0", "<=", COUPLING_TOLERANCE,
-                                   "|phi| per |beta0| (rad/rad)")]
         headline = next(iter(cases.values()))
-        return ScenarioResult(self.name, params, headline, metrics, evaluate(criteria, metrics), cases)
+        return ScenarioResult(self.name, params, headline, metrics, evaluate(self.criteria(params), metrics), cases)
 
-    def figures(self, result):
+    def criteria(self, params):
+        out = []
+        if params["phi0_deg"]:
+            out += [Criterion("phi-settles", "worst_phi0_settling_s", "<=", PHI_SETTLING[1],
+                              f"phi within {PHI_SETTLING[0]:.0%} of phi0 by the 12 s spec"),
+                    Criterion("phi0-to-beta", "worst_beta_per_phi0", "<=", COUPLING_TOLERANCE,
+                              "|beta| per |phi0| (rad/rad)")]
+        if params["beta0_deg"]:
+            out += [Criterion("beta-settles", "worst_beta0_settling_s", "<=", BETA_SETTLING[1],
+                              f"beta within {BETA_SETTLING[0]:.0%} of beta0 by the 6 s spec"),
+                    Criterion("beta0-to-phi", "worst_phi_per_beta0", "<=", COUPLING_TOLERANCE,
+                              "|phi| per |beta0| (rad/rad)")]
+        return out
+
+    figure_titles = {"initial": "Recovery from the initial roll and sideslip offsets at each flight state"}
+
+    def draw(self, result):
         from ..plots.qft import initial_condition_plot
 
-        return {"initial": initial_condition_plot(result)}
+        return {"initial": initial_condition_plot(result, state_labels())}
 
 
 UAV_QFT_SCENARIOS = (LateralStepScenario(), InitialConditionScenario())

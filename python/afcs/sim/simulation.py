@@ -521,6 +521,22 @@ class Simulation:
         for law, _, meas, _, sensors in self._laws:
             law.reset(f.get_sim_time(), self._first_measurements(meas, sensors))
 
+    def describe(self):
+        """What this simulation flies, in a line: vehicle, laws, and the events still to come.
+
+        Examples
+        --------
+        >>> from afcs.sim import Event, Simulation
+        >>> sim = Simulation("QballX4", dt=1 / 400)
+        >>> sim.add_event(Event(10.0, {"failures/rotors/effectiveness": 0.82}, label="18 % thrust loss"))
+        >>> sim.describe()
+        'QballX4, no law; 18 % thrust loss at 10 s'
+        """
+        laws = ", ".join(type(law).__name__ for law, *_ in self._laws) or "no law"
+        t = self.fdm.get_sim_time() if self._initialized else 0.0
+        events = [f"{e.label} at {e.t:g} s" for e in self._events if e.label and e.t >= t]
+        return f"{self.vehicle.name}, {laws}" + (f"; {', '.join(events)}" if events else "")
+
     def run(self, duration, record_hz=None, progress=None, raise_on_stop=False):
         """Run for `duration` seconds, or until a termination condition stops it.
 
@@ -532,7 +548,9 @@ class Simulation:
             Recording rate, Hz: a whole divisor of the JSBSim rate. Default:
             the divisor nearest 50 Hz (60 Hz on a 120 Hz vehicle).
         progress : callable, optional
-            Called as ``progress(t, duration)`` about a hundred times.
+            Called as ``progress(t, duration)`` about a hundred times; if it
+            has a ``begin`` method, that is called first with
+            :meth:`describe`'s text, so that a bar can say what it runs.
         raise_on_stop : bool, optional
             Raise :class:`afcs.SimulationDiverged` (with the partial result)
             instead of returning when a condition stops the run.
@@ -553,6 +571,9 @@ class Simulation:
         rec_div = self._divisor(DEFAULT_RECORD_HZ if record_hz is None else record_hz, "recording",
                                 nearest=record_hz is None)
         self.initialize()
+        begin = getattr(progress, "begin", None)
+        if begin is not None:
+            begin(self.describe())
         if not getattr(self, "_observed", False):
             self._observed = True
             for observe in list(Simulation.observers):

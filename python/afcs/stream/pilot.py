@@ -21,6 +21,8 @@ from .ctrls import decode_ctrls
 from .flightgear import StreamError
 
 #: vehicle -> [(signal or property it writes, ctrls field, array index or None, scale, offset)].
+#: A scale may name a property of the model (``"-fcs/fa18/rudder-max-rad"``: minus its value),
+#: read as the vehicle flies, so that the map keeps to the travel the model has.
 #: FlightGear's conventions: aileron +1 right, elevator +1 pushed forward (nose down),
 #: rudder +1 right pedal (nose right), throttles and flaps 0..1. JSBSim's rudder command is
 #: positive trailing edge left (nose left), hence the negative scales on the rudders.
@@ -46,11 +48,11 @@ PILOT_MAPS = {
                   ("fcs/aileron-cmd-norm", "aileron", None, 1.0, 0.0),
                   ("fcs/rudder-cmd-norm", "rudder", None, -1.0, 0.0),
                   ("fcs/throttle-cmd-norm", "throttle", 0, 1.0, 0.0)],
-    # surfaces in rad (systems/FA18AAW-controls.xml): full pull is the stabilator's 24 deg nose-up
-    # stop (its 10.5 deg nose-down stop clips a full push), aileron +-24 deg, rudder +-30 deg
-    "FA18AAW": [("fcs/stabilator-cmd-rad", "elevator", None, 0.41887902, 0.0),
-                ("fcs/aileron-cmd-rad", "aileron", None, 0.41887902, 0.0),
-                ("fcs/rudder-cmd-rad", "rudder", None, -0.52359878, 0.0),
+    # surfaces in rad, to the travel of systems/FA18AAW-controls.xml: full pull is the stabilator's
+    # nose-up stop (its smaller nose-down stop clips a full push), aileron and rudder to theirs
+    "FA18AAW": [("fcs/stabilator-cmd-rad", "elevator", None, "-fcs/fa18/stabilator-min-rad", 0.0),
+                ("fcs/aileron-cmd-rad", "aileron", None, "fcs/fa18/aileron-max-rad", 0.0),
+                ("fcs/rudder-cmd-rad", "rudder", None, "-fcs/fa18/rudder-max-rad", 0.0),
                 ("fcs/throttle-cmd-norm", "throttle", 0, 1.0, 0.0)],
 }
 
@@ -99,7 +101,10 @@ class PilotInput(Law):
             raise StreamError(f"no pilot mapping for {vehicle!r}; known: {', '.join(sorted(PILOT_MAPS))}")
         self.map = PILOT_MAPS[vehicle]
         self.commands = tuple(sig for sig, *_ in self.map)
-        self.measures = self.commands          # read back, to leave them alone until a packet comes
+        # the scales that name a property: (sign, property) read with the measurements
+        self._scales = [_scale(sc) for _, _, _, sc, _ in self.map]
+        # the commands are read back, to leave them alone until a packet comes
+        self.measures = self.commands + tuple(sorted({p for _, p in self._scales if p} - set(self.commands)))
         try:
             self.fg_ip = socket.getaddrinfo(fg_host, None, socket.AF_INET, socket.SOCK_DGRAM)[0][4][0]
         except (socket.gaierror, UnicodeError) as exc:
@@ -156,17 +161,35 @@ class PilotInput(Law):
             raise KeyboardInterrupt("the pilot ended the session")
         self._poll()
         if self.latest is None:
-            return dict(m)          # before the first packet: the inputs stay as the scenario set them
+            # before the first packet: the inputs stay as the scenario set them
+            return {sig: m[sig] for sig in self.commands}
         out = {}
         values = iter(self.latest)
-        for sig, field, _, scale, off in self.map:
+        for (sig, field, _, _, off), scale in zip(self.map, self.scales(m)):
             out[sig] = off if field is None else off + scale * next(values)
         return out
+
+    def scales(self, m):
+        """Each map entry's scale, those that name a property read from the measurements `m`."""
+        return [scale * m[prop] if prop else scale for scale, prop in self._scales]
 
     def attach(self, sim):
         """Add to `sim`, after its own laws (it overrides them on its channels)."""
         sim.add_law(self)
         return self
+
+
+def _scale(scale):
+    """``(factor, None)`` for a number, ``(+-1, property)`` for a property's name (``-`` for minus it).
+
+    Examples
+    --------
+    >>> _scale(0.13), _scale("-fcs/fa18/rudder-max-rad")
+    ((0.13, None), (-1.0, 'fcs/fa18/rudder-max-rad'))
+    """
+    if isinstance(scale, str):
+        return (-1.0, scale[1:]) if scale.startswith("-") else (1.0, scale)
+    return float(scale), None
 
 
 __all__ = ["FIELD_RANGES", "PILOT_MAPS", "PilotInput"]
