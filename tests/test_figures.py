@@ -139,3 +139,10 @@ def _close_figures():
 
     yield
     plt.close("all")
+
+
+def test_run_name_help_gives_the_options_and_the_scenario(capsys):
+    assert main(["run", "recover-flight1862", "--help"]) == 0
+    text = capsys.readouterr().out
+    assert "--strict" in text and "weight_t" in text and "final: localiser: final.max_loc_dev <= " in text
+    assert "track.png" in text

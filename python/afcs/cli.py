@@ -936,6 +936,7 @@ def cmd_design(args):
 def build_parser():
     p = _Parser(prog="afcs", description="AFCS Lab: flight control laws on JSBSim models")
     sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    p.commands = sub.choices          # command name -> its parser (afcs run NAME --help)
     s = sub.add_parser("list", help="vehicles, scenarios and failure channels")
     s.add_argument("--json", action="store_true", help="one JSON object on stdout")
     s.set_defaults(func=cmd_list)
@@ -1070,10 +1071,28 @@ def _refuse_empty_values(parser, args):
             raise _Usage(f"{options.get(dest, dest)}: '--' is not a value")
 
 
+def _scenario_help(parser, argv):
+    """``afcs run NAME --help`` (or fly): the command's options, then the scenario in full (afcs show)."""
+    if len(argv) < 3 or argv[0] not in ("run", "fly") or not {"-h", "--help"} & set(argv):
+        return None
+    from .scenarios import SCENARIOS
+
+    names = [a for a in argv[1:] if a in SCENARIOS]
+    if not names:
+        return None
+    parser.commands[argv[0]].print_help()
+    print()
+    return _show_scenario(SCENARIOS[names[0]], {c["name"]: c for c in _campaign_listing()})
+
+
 def main(argv=None):
     """Entry point of the ``afcs`` command; returns the exit status."""
     try:
         parser = build_parser()
+        argv = sys.argv[1:] if argv is None else list(argv)
+        shown = _scenario_help(parser, argv)
+        if shown is not None:
+            return shown
         args = parser.parse_args(argv)
         _refuse_empty_values(parser, args)
         return args.func(args)
