@@ -52,6 +52,20 @@ def _number(lo=None, hi=None, unit="", integer=False, lo_open=False):
     return parse
 
 
+def _numbers(lo=None, hi=None, unit=""):
+    """An argparse type: comma-separated numbers, each as :func:`_number` checks it."""
+    one = _number(lo, hi, unit)
+
+    def parse(text):
+        parts = [t for t in text.split(",") if t.strip()]
+        if not parts:
+            raise argparse.ArgumentTypeError(f"{text!r}: no numbers")
+        return [one(t.strip()) for t in parts]
+
+    parse.__name__ = "list of numbers"
+    return parse
+
+
 def _output_dir(arg, default):
     """The results folder of ``--out`` (or `default`), made and checked writable before any run.
 
@@ -691,6 +705,97 @@ def _trim_or_fail(args, model):
         return None, exc
 
 
+def cmd_envelope(args):
+    """The envelope of each case (a weight, or the parameters as given), printed, and written with --out."""
+    from .model import load
+    from .model.envelope import EnvelopeSettings, flight_envelope, lateral_margins, with_controls
+    from .model.trim import check_failures
+
+    model = load(args.vehicle)
+    with_controls(model, EnvelopeSettings())            # refuses a model without a wing, throttle, wheel, pedals
+    params = _assignments(args.fail, "--fail", finite=False)
+    for name in params:
+        var = model.variables.get(name)
+        if var is None or var.role != "failure":
+            raise _Usage(f"--fail {name}: not a failure channel of {model.vehicle} (other parameters: --set)")
+    for name, val in _assignments(args.set, "--set").items():
+        if name in params:
+            raise _Usage(f"--set {name}: already given with --fail")
+        if name not in model.params:
+            raise _Usage(f"--set {name}: not a parameter of {model.vehicle}")
+        params[name] = val
+    if args.flaps is not None:
+        params["fcs/flap-cmd-deg"] = math.radians(args.flaps)
+    check_failures(model, params)
+    out = _output_dir(args.out, None) if args.out else None
+    marks = {}
+    if model.vehicle == "B747RECOVER":
+        from .scenarios.recover import loading, rating_throttle
+
+        marks = {"MCT": rating_throttle("mct", model), "TOGA": 1.0}
+    levers = args.levers or ([round(marks["MCT"], 3), 0.9, 0.95, 1.0] if marks else [0.7, 0.8, 0.9, 1.0])
+    if args.weight_t:
+        if model.vehicle != "B747RECOVER":
+            raise _Usage(f"--weight-t: {model.vehicle} has no loading model; set its mass with --set")
+        cases = {f"{w:g} t before": {**loading(w * 1000.0, model=model), **params} for w in args.weight_t}
+    else:
+        cases = {"as given": params}
+    if not args.json:
+        print(f"{model.vehicle}: {len(cases)} case(s) at {args.alt:g} m, {args.kcas:g} KIAS ...", file=sys.stderr)
+    env = flight_envelope(model, cases, args.alt, args.kcas, levers,
+                          progress=None if args.json else lambda text: print(f"  {text}", file=sys.stderr))
+    approach = {}
+    if args.approach_deg is not None:
+        speeds = args.approach_kcas or [args.kcas]
+        for label, p in cases.items():
+            pts = [(f"level {args.kcas:g} kt", lateral_margins(model, p, args.alt, args.kcas, 0.0))]
+            for k in speeds:
+                pts.append((f"{args.approach_deg:g} deg {k:g} kt",
+                            lateral_margins(model, p, args.alt, k, -math.radians(args.approach_deg))))
+            approach[label] = pts
+    data = env.to_dict()
+    data["summary"] = {c: env.summary(c) for c in env.cases}
+    data["marks"] = marks
+    if approach:
+        data["approach"] = {c: [{"label": lab, **pt.to_dict()} for lab, pt in pts] for c, pts in approach.items()}
+    if out is not None:
+        from .plots.envelope import envelope_plot
+
+        (out / "envelope.json").write_text(json.dumps(_jsonable(data), indent=2) + "\n")
+        fig = envelope_plot(env, marks, approach or None,
+                            title=f"{model.vehicle}: flight envelope, " + (", ".join(
+                                f"{k[len('failures/'):]}" + ("" if v == 1 else f" {v:g}")
+                                for k, v in params.items() if k.startswith("failures/")) or "intact"))
+        fig.savefig(out / "envelope.png", dpi=110)
+    if args.json:
+        print(json.dumps(_jsonable(data), indent=2))
+        return 0
+    for c in env.cases:
+        sm = env.summary(c)
+        print(f"{c}: mass {sm['mass_kg'] / 1000:.1f} t")
+        for lv, pt in zip(env.levers, env.cases[c]["climb"]):
+            what = (f"climb {math.degrees(pt.gamma):+.2f} deg" if pt.feasible else f"no straight flight ({pt.reason})")
+            print(f"  throttle <= {lv:.3f}: {what}")
+        for key, name in (("min_control_speed", "minimum control speed"), ("min_level_speed", "minimum level speed")):
+            pt = env.cases[c][key]
+            print(f"  {name}: " + (f"{pt.kcas:.1f} KIAS ({'; '.join(pt.limits) or 'interior'})" if pt.feasible
+                                   else f"none ({pt.reason})"))
+        for key, name in (("bank_right", "right"), ("bank_left", "left")):
+            pt = env.cases[c][key]
+            print(f"  largest level turn {name}: " + (f"{math.degrees(pt.bank):+.1f} deg" if pt.feasible
+                                                       else f"none ({pt.reason})"))
+        for lab, pt in approach.get(c, []):
+            if pt.feasible:
+                thr = next(v for n, v in pt.inputs.items() if "throttle" in n)
+                print(f"  {lab}: throttle {thr:.3f}, margins " +
+                      ", ".join(f"{n.split('/')[-1]} {100 * m:.0f} %" for n, m in pt.margins.items()))
+            else:
+                print(f"  {lab}: none ({pt.reason})")
+    if out is not None:
+        print(f"-> {out}/envelope.json, {out}/envelope.png")
+    return 0
+
+
 def cmd_check(args):
     from .model import check
 
@@ -1022,6 +1127,27 @@ def build_parser():
     s.add_argument("--seed", type=_number(0, 2**32 - 1, integer=True), default=0)
     s.add_argument("--json", action="store_true")
     s.set_defaults(func=cmd_check)
+
+    s = sub.add_parser("envelope", help="flight envelope of an intact or failed aircraft on the compiled model")
+    s.add_argument("vehicle")
+    s.add_argument("--fail", action="append", metavar="CHANNEL=VALUE", help="failure channel (SI)")
+    s.add_argument("--set", action="append", metavar="PARAMETER=VALUE", help="model parameter (SI)")
+    s.add_argument("--weight-t", type=_numbers(100.0, 1000.0, "t"), metavar="W,W,...",
+                   help="all-up weights before the failure, t, one case each (B747RECOVER)")
+    s.add_argument("--alt", type=_number(0.0, 15000.0, "m"), default=1981.2, help="height, m (1981.2: 6,500 ft)")
+    s.add_argument("--kcas", type=_number(0.0, 1000.0, "kt", lo_open=True), default=260.0,
+                   help="speed of the climbs and turns, kt")
+    s.add_argument("--levers", type=_numbers(0.0, 1.0), help="throttle limits of the climb curves, increasing, "
+                   "the last also of the speeds and turns (default: MCT to TOGA)")
+    s.add_argument("--flaps", type=_number(0.0, 40.0, "deg"), help="flap setting, deg")
+    s.add_argument("--approach-deg", type=_number(0.0, 10.0, "deg"), metavar="DEG",
+                   help="also a straight descent at this angle: throttle and lateral margins against level "
+                   "flight at --kcas")
+    s.add_argument("--approach-kcas", type=_numbers(0.0, 1000.0, "kt"), metavar="KT,KT",
+                   help="speeds of that descent, kt (default: --kcas)")
+    s.add_argument("--out", metavar="DIR", help="write envelope.json and envelope.png there")
+    s.add_argument("--json", action="store_true", help="one JSON object on stdout")
+    s.set_defaults(func=cmd_envelope)
 
     for name, func, helptext in (("trim", cmd_trim, "trim a vehicle on the compiled model"),
                                  ("linearize", cmd_linearize, "exact linear model and modes at a trim")):

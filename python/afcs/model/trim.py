@@ -168,10 +168,21 @@ def _bounds(model, ctl, p):
 
 
 class _Problem:
-    """Unknowns, equations and bounds of one trim."""
+    """Unknowns, equations and bounds of one trim.
 
-    def __init__(self, model: Model, cond: Condition, coupling=None):
+    With `speed_ref` given, the condition's airspeed, flight-path angle and
+    turn rate may be CasADi symbols (the envelope's optimisations,
+    :mod:`afcs.model.envelope`): the equations are then built in them,
+    `speed_ref` (m/s) stands in for the airspeed in the bounds and the guess,
+    ``square=False`` leaves the system with more unknowns than equations, and
+    ``coordinated=False`` lets a turn sideslip; the problem's functions
+    (``gfun``, ``xfun``...) then take those `symbols` after ``z``.
+    """
+
+    def __init__(self, model: Model, cond: Condition, coupling=None, speed_ref=None, square=True,
+                 coordinated=True, symbols=()):
         self.model, self.cond, self.coupling = model, cond, coupling
+        self.speed_ref = cond.airspeed if speed_ref is None else speed_ref
         v = get_vehicle(model.vehicle)
         self.vehicle = v
         lat = math.radians(v.location[0]) if cond.lat is None else cond.lat
@@ -239,7 +250,7 @@ class _Problem:
             for i in self.settled:
                 x[i] = xs[i - nr]
         x = ca.vertcat(*x)
-        omega = z[k] if self.turn_unknown else ca.SX(cond.turn_rate or 0.0)
+        omega = z[k] if self.turn_unknown else ca.SX(0.0 if cond.turn_rate is None else cond.turn_rate)
         self.z, self.x_of_z, self.u_of_z = z, x, u
         # a coupled body (a slung load) adds unknowns and equations and sets
         # parameters (the forces at the hooks) from them
@@ -248,7 +259,8 @@ class _Problem:
         if coupling is not None:
             p, extra_eqs, extra_names = coupling.build(self, x, u, z[n_own:])
         self.p_of_z = p
-        self.pfun = ca.Function("p", [z], [p])
+        args = [z, *symbols]
+        self.pfun = ca.Function("p", args, [p])
         xdot = model.f(x, u, p)
         out = model.output_function(["vt", "beta", "vn", "ve", "vd"])(x, u, p)
         vt, beta, vn, ve, vd = (out[i] for i in range(5))
@@ -266,12 +278,12 @@ class _Problem:
             names += ["north ground speed", "east ground speed", "vertical speed"]
         else:
             vg = ca.sqrt(vn * vn + ve * ve + vd * vd)
-            eqs += [vt - cond.airspeed, vd + vg * math.sin(cond.gamma)]
+            eqs += [vt - cond.airspeed, vd + vg * ca.sin(cond.gamma)]
             names += ["airspeed", "flight-path angle"]
             if cond.sideslip is not None:
                 eqs.append(beta - cond.sideslip)
                 names.append("sideslip")
-            elif cond.bank is not None or cond.turn_rate is not None:
+            elif coordinated and (cond.bank is not None or cond.turn_rate is not None):
                 spec = model.specific_force_function()(x, u, p)
                 eqs.append(spec[1])
                 names.append("lateral specific force (coordination)")
@@ -286,18 +298,18 @@ class _Problem:
         self.g = ca.vertcat(*eqs)
         self.names = names
         # the settled states' derivatives are not solved for, only verified
-        self.settled_check = ca.Function("settled", [z], [ca.vertcat(*[xdot[i] for i in self.settled])]) \
+        self.settled_check = ca.Function("settled", args, [ca.vertcat(*[xdot[i] for i in self.settled])]) \
             if self.settled else None
-        if self.g.numel() != z.numel():
+        if square and self.g.numel() != z.numel():
             raise TrimError(f"trim of {model.vehicle} has {self.g.numel()} equations for {z.numel()} "
                             f"unknowns: give or free inputs so that they match (free: {self.free_inputs})")
-        self.gfun = ca.Function("g", [z], [self.g])
-        self.xfun = ca.Function("xu", [z], [x, u])
-        self.alpha_fun = ca.Function("alpha", [z], [model.output_function(["alpha"])(x, u, p)])
+        self.gfun = ca.Function("g", args, [self.g])
+        self.xfun = ca.Function("xu", args, [x, u])
+        self.alpha_fun = ca.Function("alpha", args, [model.output_function(["alpha"])(x, u, p)])
         self.lbz, self.ubz = self._z_bounds(len(rigid_free))
 
     def _z_bounds(self, nr):
-        big = 1e3 if self.cond.hover else 3.0 * self.cond.airspeed + 50.0
+        big = 1e3 if self.cond.hover else 3.0 * self.speed_ref + 50.0
         lb = [-big, -big, -big, -1.4, -1.4, -2.0, -2.0, -2.0]
         ub = [big, big, big, 1.4, 1.4, 2.0, 2.0, 2.0]
         lb += [-np.inf] * len(self.dyn)
@@ -320,8 +332,9 @@ class _Problem:
             z += [0.0] * 8
         else:
             a0 = 0.05
-            z += [c.airspeed * math.cos(a0), 0.0, c.airspeed * math.sin(a0),
-                  c.bank or 0.0, a0 + c.gamma, 0.0, 0.0, 0.0]
+            gamma = c.gamma if isinstance(c.gamma, (int, float)) else 0.0
+            z += [self.speed_ref * math.cos(a0), 0.0, self.speed_ref * math.sin(a0),
+                  c.bank or 0.0, a0 + gamma, 0.0, 0.0, 0.0]
         guesses = self.vehicle.trim_guess
         z += [float(guesses.get(self.model.states[i], 0.0)) for i in self.dyn]
         ctls = {ct.prop: ct for ct in self.vehicle.controls}
