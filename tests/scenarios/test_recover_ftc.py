@@ -29,9 +29,35 @@ CASES = [pytest.param(f, law, marks=pytest.mark.long) if (f, law) in _LONG else 
          for f in MUST_HOLD for law in ("andi", "indi")]
 
 
+def _protected_within_the_true_envelope(scenario, r):
+    """Each envelope the adaptive law found from its identified model, against the failed aircraft's
+    own at that moment (the same effectors, the compiled model's exact regression): the bank, speed
+    and flight-path commands it let through until the next one lie inside the true envelope."""
+    from dataclasses import replace
+
+    import numpy as np
+
+    from afcs.fdd.envelope import identified_envelope
+    from afcs.scenarios.recover_ftc import identification_truth
+
+    model, tr, law = scenario._ident_context
+    df = r.timeseries
+    ends = [e[0] for e in law.envelopes[1:]] + [math.inf]
+    assert law.envelopes, "no envelope found"
+    for (t, ac, h, tas, a_max, gamma, _), t_next in zip(law.envelopes, ends):
+        row = df.iloc[(df["t"] - t).abs().argmin()]
+        theta, _ = identification_truth(model, tr, row, FAILURES[scenario.failure][0], onboard=law.geo)
+        truth = identified_envelope(replace(ac, theta=np.nan_to_num(theta)), h, tas, a_max, turn_gamma=gamma)
+        w = df[(df["t"] > t + 0.5) & (df["t"] < t_next)]
+        assert (w["phi_cmd"] <= truth.bank_right + 1e-9).all() and (w["phi_cmd"] >= truth.bank_left - 1e-9).all(), t
+        assert (w["speed_cmd"] >= truth.min_speed).all(), t
+        assert (w["gamma_cmd"] <= truth.max_climb).all(), t
+
+
 @pytest.mark.parametrize("failure, law", CASES)
 def test_the_fault_tolerant_laws_bring_the_failed_aircraft_to_the_threshold_passing_every_phase(failure, law):
-    r = get_scenario(f"recover-{failure}").run(control=law)
+    scenario = get_scenario(f"recover-{failure}")
+    r = scenario.run(control=law)
     failed = [str(v) for v in r.verdicts if not v.passed]
     assert r.reason == "completed" and not failed, (r.reason, failed)
     assert r.metrics["phases_passed"] == r.metrics["phases_total"] == 7
@@ -40,6 +66,8 @@ def test_the_fault_tolerant_laws_bring_the_failed_aircraft_to_the_threshold_pass
         for name in CONTROL_DERIVATIVES:
             assert r.metrics[f"id.{name}.error_ratio"] <= 1.0, (name, r.metrics[f"id.{name}.estimate"],
                                                                  r.metrics[f"id.{name}.true"])
+        # the envelope protection kept its commands inside the failed aircraft's true envelope
+        _protected_within_the_true_envelope(scenario, r)
     else:
         assert math.isnan(r.metrics.get("id.convergence_s", math.nan))      # INDI identifies nothing
 
@@ -108,3 +136,22 @@ def test_bad_input_is_exit_2_and_one_line(args, message):
     assert p.returncode == 2
     lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1 and message in lines[0], p.stderr
+
+
+def test_the_envelope_protection_holds_the_turn_inside_the_identified_envelope():
+    """Flight 1862 into the right turn with a 15 deg margin inside the identified envelope (its right
+    bank 28-34 deg): the guidance's 25 deg is cut to what the envelope allows, and the aircraft banks
+    no further; without the protection it flies the 25 deg."""
+    runs = {}
+    for prot in ("on", "off"):
+        runs[prot] = get_scenario("recover-flight1862").run(control="andi", duration=200.0, protection=prot,
+                                                            bank_margin_deg=15.0).timeseries
+    on, off = runs["on"], runs["off"]
+    turn = on[(on["phase"] == 3) & on["env_bank_right"].notna()]
+    assert len(turn) > 100                                                   # the turn is flown with an envelope
+    cap = turn["env_bank_right"] - math.radians(15.0)
+    assert (turn["phi_cmd"] <= cap + 1e-9).all()
+    assert cap.max() < math.radians(24.0) and (turn["phi_cmd"] - cap).abs().min() < 1e-9    # it binds
+    assert on["phi"].max() < cap.max() + math.radians(2.0)
+    assert off["phi_cmd"].max() == pytest.approx(math.radians(25.0)) and off["phi"].max() > math.radians(22.0)
+    assert off["env_bank_right"].isna().all()                                # off: none found, none logged

@@ -140,6 +140,48 @@ class EngineModel:
 
 
 @dataclass
+class EnvelopeProtection:
+    """Margins of the envelope protection inside the identified envelope (SI).
+
+    The identified envelope is the linear model's: against the failed
+    aircraft's exact one at the same moment it was up to 0.75 deg optimistic
+    in climb gradient, 3.2 deg in bank and 1.4 kt in minimum speed over the
+    six RECOVER failures (docs/scenarios/recover.md, "The safe envelope");
+    the margins cover those, so that a protected command is inside the true
+    envelope too.
+
+    Attributes
+    ----------
+    bank_margin : float
+        The bank command stays this far (rad) inside the largest level-turn bank each way.
+    gamma_margin : float
+        The flight-path command stays this far (rad) below the largest climb gradient at full thrust.
+    speed_margin : float
+        The speed command stays this far (m/s, calibrated) above the minimum speed.
+    every : float
+        The envelope is found again this often (s): the flaps, gear, weight and identified model change.
+    min_excitation : float
+        The envelope is found only after the identification phase has
+        excited the aircraft this long (s): about a period of its slowest
+        sine (0.09 Hz). Without it (no thrust margin for the excitation's
+        drag: Flight 1862 at 350 t) the identified model is little more than
+        the intact prior, whose envelope was 14 deg optimistic in bank there;
+        then there is no envelope and no protection.
+    """
+
+    bank_margin: float = math.radians(5.0)
+    gamma_margin: float = math.radians(1.0)
+    speed_margin: float = 5.0
+    every: float = 30.0
+    min_excitation: float = 10.0
+
+    def __post_init__(self):
+        check_numbers(self)
+        if min(self.bank_margin, self.gamma_margin, self.speed_margin) < 0 or not self.every > 0:
+            raise ParameterError("envelope protection: margins must be >= 0 and every > 0")
+
+
+@dataclass
 class FTCSettings:
     """Gains and options of the fault-tolerant laws (SI, rad).
 
@@ -229,6 +271,13 @@ class FTCSettings:
         `start` s after the failure until `margin` s before the recovery
         phase ends (its last seconds are judged for stability). Empty: no
         excitation.
+    protection : EnvelopeProtection, optional
+        Envelope protection from the identified model (ANDI, or INDI with
+        identification): after the identification phase, and again every
+        `EnvelopeProtection.every` s, the safe envelope of the identified
+        aircraft is found (:func:`afcs.fdd.envelope.identified_envelope`)
+        and the guidance's bank, flight-path and speed commands are kept
+        inside it. None: no protection.
     monitor : MonitorSettings
     stabilizer_monitor : MonitorSettings
     reconstruction : ReconstructionSettings
@@ -263,6 +312,7 @@ class FTCSettings:
     nis_pause: float = 10.0
     stabilizer_cutout: bool = True
     excitation: tuple = (math.radians(2.0), math.radians(2.0), 10.0, 12.0)
+    protection: EnvelopeProtection | None = field(default_factory=lambda: EnvelopeProtection())
     monitor: MonitorSettings = field(default_factory=lambda: MonitorSettings(delay=0.02))
     stabilizer_monitor: MonitorSettings = field(
         default_factory=lambda: MonitorSettings(threshold=math.radians(0.4), confirm=0.5, delay=0.02))
@@ -276,6 +326,10 @@ class FTCSettings:
 #: Rate excitation of the identification phase: per axis (p, q, r) its share of the amplitude and
 #: two frequencies (Hz), below the rate loops' bandwidth and apart from each other's.
 _EXCITATION_RATES = ((1.0, 0.09, 0.23), (0.4, 0.11, 0.27), (0.4, 0.13, 0.19))
+
+#: The identified envelope the laws log (NaN until it is found): minimum calibrated airspeed (m/s),
+#: largest climb gradient (rad), largest level-turn bank right and left (rad).
+ENVELOPE_LOGS = ("env_min_speed", "env_max_climb", "env_bank_right", "env_bank_left")
 
 #: Regressor and virtual-control layout.
 _MOMENTS = (3, 4, 5)          # Cl, Cm, Cn among the identification's outputs
@@ -350,7 +404,7 @@ class _FlightPathFTC(Law):
         self.logs = ApproachGuidance.logs + (
             "p_cmd", "q_cmd", "r_cmd", "gamma_cmd", "thrust_cmd", "shortfall_roll", "shortfall_pitch",
             "shortfall_yaw", "shortfall_thrust", "effectors_failed", "stab_cut", "beta_cmd", "wind_n", "wind_e", "nis",
-            "exciting") + tuple(f"id_{name}" for name in ID_LOGS)
+            "exciting") + tuple(f"id_{name}" for name in ID_LOGS) + ENVELOPE_LOGS
         self.alloc = Allocator(self.s.allocation, _PRIORITIES)
         if int(self.s.estimator_divisor) < 1:
             raise ParameterError("estimator_divisor must be a whole number >= 1")
@@ -439,6 +493,10 @@ class _FlightPathFTC(Law):
         self._rudder_used = 0.0
         self._gate_until = -math.inf
         self._anchored = False
+        self.envelope = None
+        self.envelopes = []
+        self.excited = 0.0          # s of identification excitation flown
+        self._envelope_t = -math.inf
         self.cut = 0.0
         self.tmax = tmax0
         self._tmax_t = t0
@@ -502,6 +560,10 @@ class _FlightPathFTC(Law):
             if not self._anchored and self._identified(t):
                 self.ident.anchor()
                 self._anchored = True
+            if (self._anchored and s.protection is not None and t - self._envelope_t >= s.protection.every
+                    and self.excited >= s.protection.min_excitation):
+                self.envelope = self._find_envelope(t, m, rec, pos, avail)
+                self._envelope_t = t
         # -- flight-path loops: Euler-angle rates, then body rates
         om = rec.rates
         phi, theta = m["phi"], m["theta"]
@@ -509,7 +571,17 @@ class _FlightPathFTC(Law):
         vt = max(rec.vt, 30.0)
         vg = math.hypot(m["vn"], m["ve"])
         gamma = math.atan2(-m["vd"], max(vg, 1.0))
+        env, prot = self.envelope, s.protection
+        if env is not None:
+            # envelope protection: the guidance's commands kept inside the identified envelope
+            if math.isfinite(env.min_speed):
+                g["speed_cmd"] = max(g["speed_cmd"], env.min_speed + prot.speed_margin)
+            lo_b = min(env.bank_left + prot.bank_margin, 0.0) if math.isfinite(env.bank_left) else 0.0
+            hi_b = max(env.bank_right - prot.bank_margin, 0.0) if math.isfinite(env.bank_right) else 0.0
+            g["phi_cmd"] = _clip(g["phi_cmd"], lo_b, hi_b)
         gamma_c = math.asin(_clip(g["hdot_cmd"] / max(vg, 30.0), -0.25, 0.25))
+        if env is not None and math.isfinite(env.max_climb):
+            gamma_c = min(gamma_c, env.max_climb - prot.gamma_margin)
         e_g = gamma_c - gamma
         # no elevator left: pitch only at the stabiliser's trim rate, so the loops slow down
         elevators = self._elevators
@@ -551,6 +623,7 @@ class _FlightPathFTC(Law):
         live = self.lever[~self._engine_out[self._eng_a]] if self.eng else self.lever
         exciting = self._exciting(t) and (live.size == 0 or float(live.mean()) < 0.85)
         if exciting:
+            self.excited += dt
             ep, eq, er = self._rate_excitation(t)
             # roll and yaw are excited only with yaw margin left (not when the rudders hold an engine-out)
             lateral = 1.0 if self._rudder_used < 0.8 else 0.0
@@ -613,6 +686,9 @@ class _FlightPathFTC(Law):
                    shortfall_thrust=float(sf_[3]), effectors_failed=float(failed.sum() + self._engine_out.sum()),
                    stab_cut=self.cut, beta_cmd=self.beta_c, wind_n=float(rec.wind[0]), wind_e=float(rec.wind[1]), nis=rec.nis)
         out["exciting"] = 1.0 if exciting else 0.0
+        envd = self.envelope
+        for name, key in zip(ENVELOPE_LOGS, ("min_speed", "max_climb", "bank_right", "bank_left")):
+            out[name] = getattr(envd, key) if envd is not None else math.nan
         idn = self.ident
         if idn is not None:
             th = idn.theta.tolist()           # Python floats: the same sums, without numpy scalars
@@ -622,6 +698,36 @@ class _FlightPathFTC(Law):
             for name in ID_LOGS:
                 out[f"id_{name}"] = math.nan
         return out
+
+    # -- the envelope of the identified aircraft -----------------------------
+    def _find_envelope(self, t, m, rec, pos, avail):
+        """The identified aircraft's envelope at the present height, speed and configuration.
+
+        Each is kept in :attr:`envelopes` with what it was found from, ``(t, IdentifiedAircraft,
+        height, true airspeed, alpha_max, turn flight-path angle, IdentifiedEnvelope)``, so that
+        it can be compared with the failed aircraft's own (the same effectors, the true model).
+        """
+        from ..fdd.envelope import IdentifiedAircraft, identified_envelope
+
+        surf = self.surf
+        lo, hi = self._lower.copy(), self._upper.copy()
+        for k, name in self._limit_idx:
+            lo[k], hi[k] = max(lo[k], -m[name]), min(hi[k], m[name])
+        if self.s.alpha_protection:
+            fl, al = zip(*self.s.alpha_protection)
+            a_max = float(np.interp(m["flaps"], fl, al))
+        else:
+            a_max = math.radians(12.0)
+        em = self.engine_model
+        ac = IdentifiedAircraft(self.ident.theta, self.geo, tuple(lo[surf]), tuple(hi[surf]), tuple(pos[surf]),
+                                tuple(bool(a) for a in avail[surf]), em.max_thrust, em.idle,
+                                tuple(bool(self._engine_out[k]) for k in self.eng))
+        # the turns at the present flight-path angle if descending (a level turn is the harder one)
+        vg = math.hypot(m["vn"], m["ve"])
+        gamma = min(0.0, math.atan2(-m["vd"], max(vg, 1.0)))
+        env = identified_envelope(ac, m["h"], max(rec.vt, 30.0), a_max, turn_gamma=gamma)
+        self.envelopes.append((t, ac, m["h"], max(rec.vt, 30.0), a_max, gamma, env))
+        return env
 
     # -- the identification phase --------------------------------------------
     def _exciting(self, t):
@@ -806,4 +912,5 @@ class IncrementalNDI(_FlightPathFTC):
         return B, v, pos_f
 
 
-__all__ = ["AdaptiveNDI", "Effector", "EngineModel", "FTCSettings", "ID_LOGS", "IncrementalNDI", "id_parameter"]
+__all__ = ["AdaptiveNDI", "ENVELOPE_LOGS", "Effector", "EngineModel", "EnvelopeProtection", "FTCSettings", "ID_LOGS",
+           "IncrementalNDI", "id_parameter"]

@@ -194,7 +194,8 @@ class _Reached(Condition):
 
 
 #: Parameters only the fault-tolerant laws use.
-_FTC_ONLY = ("allocation", "identification", "seed", "sensor_noise", "sensor_bias", "sensor_delay", "sensors_lost")
+_FTC_ONLY = ("allocation", "identification", "seed", "sensor_noise", "sensor_bias", "sensor_delay", "sensors_lost",
+             "protection", "bank_margin_deg")
 
 
 class RecoverScenario(Scenario):
@@ -225,6 +226,10 @@ class RecoverScenario(Scenario):
         Parameter("sensor_bias", 1.0, "scale of the sensors' biases (0: none)", "", 0.0, 10.0),
         Parameter("sensor_delay", 1.0, "scale of the sensors' delays (0: none)", "", 0.0, 10.0),
         Parameter("sensors_lost", "", "sensor groups left out, comma-separated (e.g. airdata)"),
+        Parameter("protection", "on", "envelope protection from the identified model (fault-tolerant laws "
+                  "that identify): on or off"),
+        Parameter("bank_margin_deg", 5.0, "the protection's bank margin inside the identified envelope", "deg",
+                  0.0, 60.0),
     )
 
     def simulate(self, params, progress=None):
@@ -293,7 +298,7 @@ class RecoverScenario(Scenario):
 
     def _ftc_law(self, params, model, tr, plan, flaps0, sim):
         """Engage the fault-tolerant control path and add the law, on its sensors."""
-        from ..laws.ndi import FTCSettings
+        from ..laws.ndi import EnvelopeProtection, FTCSettings
         from .recover_ftc import b747_sensors, make_law, trim_positions
 
         if params["allocation"] not in ("qp", "rpi"):
@@ -307,8 +312,12 @@ class RecoverScenario(Scenario):
         lost = tuple(g.strip() for g in params["sensors_lost"].split(",") if g.strip())
         sensors = b747_sensors(params["seed"], params["sensor_noise"], params["sensor_bias"],
                                params["sensor_delay"], lost)
+        if params["protection"] not in ("on", "off"):
+            raise ParameterError(f"protection {params['protection']!r}: on or off")
+        protection = EnvelopeProtection(bank_margin=math.radians(params["bank_margin_deg"])) \
+            if params["protection"] == "on" else None
         law = make_law(params["control"], model, tr, plan, flaps0, 0.0,
-                       FTCSettings(allocation=params["allocation"], identification=ident))
+                       FTCSettings(allocation=params["allocation"], identification=ident, protection=protection))
         sim.set("ftc_engaged", 1.0)
         for name, value in trim_positions(model, tr, law.eff).items():
             sim.set(name, value)
@@ -387,6 +396,34 @@ class RecoverScenario(Scenario):
             out[f"id.{name}.true"] = truth[name]
             out[f"id.{name}.estimate"] = float(row[f"id_{name}"])
             out[f"id.{name}.prior"] = float(sum(sg * law.prior[k, j] for k, sg in zip(rows, signs)))
+        out.update(self._envelope_metrics(df, law))
+        return out
+
+    def _envelope_metrics(self, df, law):
+        """The first envelope the law found from the identified model, beside the failed aircraft's
+        own from the same effectors: the compiled model's exact regression at that moment."""
+        from dataclasses import replace
+
+        import numpy as np
+
+        from ..fdd.envelope import identified_envelope
+        from ..model.envelope import calibrated_airspeed
+        from .recover_ftc import identification_truth
+
+        if not getattr(law, "envelopes", None):
+            return {"envelope.found": 0.0, "envelope.excited_s": float(getattr(law, "excited", 0.0))}
+        model, tr, _ = self._ident_context
+        t, ac, h, tas, a_max, gamma, env = law.envelopes[0]
+        row = df.iloc[(df["t"] - t).abs().argmin()]
+        theta, _ = identification_truth(model, tr, row, FAILURES[self.failure][0] if self.failure else {},
+                                        onboard=law.geo)
+        truth = identified_envelope(replace(ac, theta=np.nan_to_num(theta)), h, tas, a_max, turn_gamma=gamma)
+        out = {"envelope.found": 1.0, "envelope.excited_s": float(law.excited), "envelope.t_s": float(t),
+               "envelope.kcas": calibrated_airspeed(h, tas)}
+        for key, scale, unit in (("min_speed", 1.0 / KT, "kcas"), ("max_climb", 180.0 / math.pi, "deg"),
+                                 ("bank_right", 180.0 / math.pi, "deg"), ("bank_left", 180.0 / math.pi, "deg")):
+            out[f"envelope.{key}_{unit}"] = getattr(env, key) * scale
+            out[f"envelope.truth_{key}_{unit}"] = getattr(truth, key) * scale
         return out
 
     def criteria(self, params):
