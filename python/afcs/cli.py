@@ -181,7 +181,7 @@ def cmd_list(args):
         print(f"  {s['name']:<27} {s['vehicle'] or '-':<12} {_short(s['description'], 70)}")
     print("\nCampaigns (afcs campaign NAME)")
     for c in data["campaigns"]:
-        print(f"  {c['name']:<16} {c['runs']:>4} runs ({c['quick_runs']} with --quick)  {_short(c['description'], 60)}")
+        print(f"  {c['name']:<19} {c['runs']:>4} runs ({c['quick_runs']:>2} with --quick)  {_short(c['description'], 56)}")
     print("\nafcs show NAME for one in full, afcs list --json for everything")
     return 0
 
@@ -536,6 +536,8 @@ def cmd_campaign(args):
                 figures[points] = str(out / name)
     if camp.name == "recover-ftc" and not res.table.empty:
         figures.update(_recover_comparison(res.table, out))
+    if camp.name == "recover-montecarlo" and not res.table.empty:
+        figures.update(_montecarlo_report(res.table, out, quiet=args.json))
     summary = dict(res.to_dict(), out=str(out), figures=figures)
     if args.json:
         print(json.dumps(_jsonable(summary), indent=2))
@@ -547,6 +549,29 @@ def cmd_campaign(args):
             print(f"{camp.name}: {res.lost} runs lost their worker and are not stored: run the campaign again",
                   file=sys.stderr)
     return 1 if res.lost else 0
+
+
+def _montecarlo_report(table, out, quiet=False):
+    """success.md and success.json (rates per failure and law with 95 % intervals) and the two figures."""
+    import matplotlib.pyplot as plt
+
+    from .assess.montecarlo import success_markdown, success_rates
+    from .campaign.runner import MONTECARLO_RANGES
+    from .plots.montecarlo import success_plot, threshold_plot
+
+    rates = success_rates(table)
+    text = success_markdown(rates)
+    (out / "success.md").write_text(text + "\n")
+    rates.to_json(out / "success.json", orient="records", indent=1)
+    figures = {"success": str(out / "success.md")}
+    for name, fig in (("success-vs-conditions", success_plot(table, [*MONTECARLO_RANGES, "turbulence"])),
+                      ("threshold-dispersion", threshold_plot(table))):
+        fig.savefig(out / f"{name}.png", dpi=100)
+        plt.close(fig)
+        figures[name] = str(out / f"{name}.png")
+    if not quiet:
+        print(text)
+    return figures
 
 
 def _recover_comparison(table, out):

@@ -74,3 +74,43 @@ def test_cli_strict_exit_status(tmp_path):
 def test_unknown_law_set_is_a_clear_error():
     with pytest.raises(ParameterError, match="control"):
         get_scenario("recover-nominal").run(control="ndi")
+
+
+def _weather(seed, turbulence="moderate"):
+    """60 s of the nominal profile with the approach's wind and turbulence from its fifth second."""
+    r = get_scenario("recover-nominal").run(duration=60.0, turbulence=turbulence, turbulence_seed=seed,
+                                            wind_mps=8.0, wind_from_deg=300.0, approach_along_m=39900.0)
+    ev = next(e for e in r.sim.events if e.label == "approach weather")
+    return r.timeseries, ev
+
+
+def test_the_approach_turbulence_shakes_the_aircraft_the_same_way_for_a_seed():
+    df, ev = _weather(1)
+    # the wind from 300 deg true, 8 m/s, blows towards 120 deg: south-east
+    assert ev.set["atmosphere/wind-north-fps"] * 0.3048 == pytest.approx(-8.0 * math.cos(math.radians(300.0)))
+    assert ev.set["atmosphere/wind-east-fps"] * 0.3048 == pytest.approx(-8.0 * math.sin(math.radians(300.0)))
+    assert ev.set["atmosphere/turbulence/milspec/severity"] == 4.0            # moderate: 1e-3 exceedance
+    before, after = df[df["t"] < ev.t], df[df["t"] > ev.t + 5.0]
+    assert after["nz"].std() > 3.0 * before["nz"].std()
+    again, _ = _weather(1)
+    other, _ = _weather(2)
+    assert again["nz"].equals(df["nz"])                                       # bit for bit
+    assert not other["nz"].equals(df["nz"])
+    calm, calm_ev = _weather(1, "none")
+    assert "atmosphere/turb-type" not in calm_ev.set
+    assert calm[calm["t"] > ev.t + 5.0]["nz"].std() < 0.5 * after["nz"].std()
+
+
+def test_the_cg_parameter_moves_the_trimmed_cg_forward():
+    from afcs.model import load
+    from afcs.scenarios.recover import loading
+
+    model = load("B747RECOVER")
+    cg = model.output_function(["inertia/cg-x-in"])
+    x = []
+    for fore in (0.3, 0.7):
+        p = model.p0(**{**loading(300e3, model=model), "inertia/payload-fore-fraction": fore})
+        x.append(float(cg(model.x0(h=1000.0), model.u0(), p)))
+    assert x[1] < x[0] - 1.0              # SI, x aft positive: 40 % of the payload (50,000 lb) forward, 2 m
+    with pytest.raises(ParameterError, match="turbulence"):
+        get_scenario("recover-nominal").run(turbulence="stormy")

@@ -36,6 +36,10 @@ class Campaign:
     timeseries : tuple of str
         Columns of each run's time history to keep, in
         ``DIR/timeseries/<key>.parquet`` (for figures over runs).
+    sample : callable, optional
+        ``sample(quick) -> list of dict``: runs drawn instead of a grid (a
+        Monte Carlo campaign); the draws must be seeded, so that the same
+        campaign always has the same runs and a re-run resumes.
     """
 
     name: str
@@ -45,6 +49,7 @@ class Campaign:
     description: str = ""
     extra: tuple = ()
     timeseries: tuple = ()
+    sample: object = None
 
     def runs(self, quick=False):
         """The parameter dicts of the runs, in a fixed order.
@@ -53,6 +58,8 @@ class Campaign:
         (one campaign over several failures). `extra` runs (dicts) are added
         after the grid's, except for ``--quick``.
         """
+        if self.sample is not None:
+            return [dict(p) for p in self.sample(quick)]
         grid = self.quick if quick and self.quick else self.grid
         keys = list(grid)
         out = [dict(zip(keys, values)) for values in itertools.product(*(grid[k] for k in keys))]
@@ -312,6 +319,54 @@ _RECOVER_COLUMNS = ("t", "phase", "h", "height_cmd", "vcas", "speed_cmd", "phi",
 _RECOVER = ("recover-nominal", "recover-rudder-runaway", "recover-stabiliser-runaway", "recover-elevator-jam",
             "recover-aileron-stuck", "recover-flight1862", "recover-vertical-tail-loss")
 
+#: The Monte Carlo clearance's failures (the five the fault-tolerant laws must hold, and the lost fin).
+_MONTECARLO_FAILURES = ("recover-rudder-runaway", "recover-stabiliser-runaway", "recover-elevator-jam",
+                        "recover-aileron-stuck", "recover-flight1862", "recover-vertical-tail-loss")
+#: Ranges of the drawn conditions (uniform but the turbulence): the failure time after the start (s),
+#: the weight before it (t, the issue's 250-340), the payload's fore share (the CG), the approach's steady
+#: wind (m/s, from any direction) and its turbulence.
+MONTECARLO_RANGES = {"fault_time": (15.0, 35.0), "weight_t": (250.0, 340.0), "cg_fore": (0.3, 0.7),
+                     "wind_mps": (0.0, 10.0), "wind_from_deg": (0.0, 360.0)}
+MONTECARLO_TURBULENCE = {"none": 0.4, "light": 0.4, "moderate": 0.2}
+MONTECARLO_DRAWS, MONTECARLO_SEED = 20, 1862
+
+
+def montecarlo_conditions(i, seed=MONTECARLO_SEED):
+    """The conditions of draw `i`: its own generator, ``numpy.random.default_rng([seed, i])``.
+
+    The same draw flies every law and failure (common random numbers: the laws are compared on the
+    same conditions), and the sensor and turbulence seeds are the draw's number.
+
+    Examples
+    --------
+    >>> montecarlo_conditions(3) == montecarlo_conditions(3)
+    True
+    """
+    import numpy as np
+
+    rng = np.random.default_rng([seed, i])
+    out = {k: round(float(rng.uniform(*r)), 3) for k, r in MONTECARLO_RANGES.items()}
+    levels = list(MONTECARLO_TURBULENCE)
+    out["turbulence"] = levels[int(rng.choice(len(levels), p=list(MONTECARLO_TURBULENCE.values())))]
+    out["turbulence_seed"] = i
+    return out
+
+
+def _montecarlo_runs(quick, draws=None):
+    """Every failure and law at each draw's conditions; --quick: two failures, two laws, one draw."""
+    failures = _MONTECARLO_FAILURES[-2:] if quick else _MONTECARLO_FAILURES
+    laws = ("baseline", "andi") if quick else ("baseline", "andi", "indi")
+    n = 1 if quick else (draws or MONTECARLO_DRAWS)
+    runs = []
+    for i in range(n):
+        cond = montecarlo_conditions(i)
+        for f in failures:
+            for law in laws:
+                # the sensors' seed only for the laws that fly on sensors (the baseline refuses it)
+                runs.append({"scenario": f, "control": law, **cond, **({"seed": i} if law != "baseline" else {})})
+    return runs
+
+
 CAMPAIGNS = {c.name: c for c in (
     Campaign(
         name="recover-ftc",
@@ -322,6 +377,18 @@ CAMPAIGNS = {c.name: c for c in (
         quick={"scenario": list(_RECOVER), "control": ["baseline", "andi", "indi"]},
         extra=tuple({"scenario": s, "control": "baseline"} for s in _RECOVER),
         timeseries=_RECOVER_COLUMNS,
+    ),
+    Campaign(
+        name="recover-montecarlo",
+        scenario="recover-flight1862",
+        description="Monte Carlo clearance of the RECOVER laws (book ch. 7): six failures x baseline, ANDI, INDI "
+                    f"at {MONTECARLO_DRAWS} seeded draws (failure time 15-35 s, weight 250-340 t, payload fore "
+                    "share 0.3-0.7, approach wind 0-10 m/s from any direction, turbulence none/light/moderate "
+                    "0.4/0.4/0.2, sensor seed); success rates with 95 % Wilson intervals",
+        grid={"draw": list(range(MONTECARLO_DRAWS)), "scenario": list(_MONTECARLO_FAILURES),
+              "control": ["baseline", "andi", "indi"]},
+        sample=_montecarlo_runs,
+        timeseries=("t", "along_m", "cross_m", "h"),
     ),
     Campaign(
         name="ch47-envelope",
@@ -344,4 +411,5 @@ def get_campaign(name):
         raise UnknownNameError("campaign", name, sorted(CAMPAIGNS)) from None
 
 
-__all__ = ["CAMPAIGNS", "Campaign", "CampaignError", "CampaignResult", "get_campaign", "run_campaign", "run_key"]
+__all__ = ["CAMPAIGNS", "Campaign", "CampaignError", "CampaignResult", "MONTECARLO_RANGES", "get_campaign",
+           "montecarlo_conditions", "run_campaign", "run_key"]

@@ -193,6 +193,11 @@ class _Reached(Condition):
         return None
 
 
+#: Turbulence levels of MIL-F-8785C (3.7.2): the wind speed at 20 ft (kt) that sets the intensity
+#: below 1,000 ft, and the probability-of-exceedance curve above 2,000 ft as JSBSim indexes it
+#: (3: 1e-2, light; 4: 1e-3, moderate; 6: 1e-5, severe); JSBSim's milspec model blends between.
+TURBULENCE = {"none": None, "light": (15.0, 3), "moderate": (30.0, 4), "severe": (45.0, 6)}
+
 #: Parameters only the fault-tolerant laws use.
 _FTC_ONLY = ("allocation", "identification", "seed", "sensor_noise", "sensor_bias", "sensor_delay", "sensors_lost",
              "protection", "bank_margin_deg")
@@ -216,6 +221,16 @@ class RecoverScenario(Scenario):
         Parameter("windshear_mps", 8.0, "crosswind step near the threshold, towards the right of the course (negative: left)", "m/s", -25.0, 25.0),
         Parameter("windshear_along_m", 2000.0, "distance before the threshold where it starts", "m",
                   200.0, 10000.0),
+        Parameter("cg_fore", 0.5, "share of the payload on its fore point: sets the CG (0.5: 0.5 % MAC aft of "
+                  "25 %; each 0.1 moves it 1.05 ft per 100,000 lb of payload over the all-up weight)", "1", 0.0, 1.0),
+        Parameter("wind_mps", 0.0, "steady wind on the approach, from the approach distance on", "m/s", 0.0, 25.0),
+        Parameter("wind_from_deg", 270.0, "where that wind blows from, true (270: down runway 27)", "deg",
+                  0.0, 360.0),
+        Parameter("turbulence", "none", "Dryden turbulence on the approach (MIL-F-8785C, JSBSim's milspec model): "
+                  "none, light, moderate or severe"),
+        Parameter("turbulence_seed", 0, "seed of the turbulence", "", 0, 2**31 - 1),
+        Parameter("approach_along_m", 30000.0, "distance before the threshold where the approach's wind and "
+                  "turbulence begin", "m", 2500.0, 60000.0),
         Parameter("duration", 900.0, "longest run", "s", 60.0, 3000.0),
         Parameter("allocation", "qp", "control allocation of the fault-tolerant laws: qp or rpi"),
         Parameter("identification", "", "online identification of the fault-tolerant laws: on or off "
@@ -253,7 +268,8 @@ class RecoverScenario(Scenario):
         tr = trim(model, TrimCondition(
             airspeed=true_airspeed(h0, kcas=params["cruise_kias"]), altitude=h0, heading=math.pi,
             lat=lat0, lon=lon0,
-            params={**loading(params["weight_t"] * 1000.0, model=model), "fcs/flap-cmd-deg": flaps0}))
+            params={**loading(params["weight_t"] * 1000.0, model=model), "fcs/flap-cmd-deg": flaps0,
+                    "inertia/payload-fore-fraction": params["cg_fore"]}))
         fault_time = params["fault_time"] if self.failure else None
         configure = params["configure_at"] or CONFIGURE_AT.get(self.failure, "localiser")
         plan = ApproachPlan(path=path, altitude=h0, heading=math.pi, cruise_speed=params["cruise_kias"] * KT,
@@ -274,27 +290,64 @@ class RecoverScenario(Scenario):
         sim.add_condition(LoadLimit(min_nz=-0.5, max_nz=2.5))
         if self.failure:
             sim.add_event(Event(params["fault_time"], dict(FAILURES[self.failure][0]), label=self.failure))
-        shear = _Reached(path=path, along=params["windshear_along_m"], label="windshear")
+        if params["turbulence"] not in TURBULENCE:
+            raise ParameterError(f"turbulence {params['turbulence']!r}: one of {', '.join(TURBULENCE)}")
+        sim.set("atmosphere/randomseed", float(params["turbulence_seed"]))
         sim.add_condition(_Reached(path=path, along=0.0, label="threshold"))
-        sim.add_condition(shear)
+        # the approach's weather and the windshear, each where its distance is reached
+        stages = [(params["windshear_along_m"], "windshear", self._windshear)]
+        if params["wind_mps"] > 0.0 or params["turbulence"] != "none":
+            stages.append((params["approach_along_m"], "approach weather", self._approach_weather))
+        stages.sort(key=lambda st: -st[0])
+        reached = {label: _Reached(path=path, along=along, label=label) for along, label, _ in stages}
+        for cond in reached.values():
+            sim.add_condition(cond)
         parts = [sim.run(params["duration"], record_hz=10.0, progress=progress)]
-        if parts[-1].reason.startswith("windshear"):
-            sim.remove_condition(shear)
-            c, s = math.cos(path.course), math.sin(path.course)
-            w = params["windshear_mps"]    # towards the right of the course
-            shear_set = {"atmosphere/wind-north-fps": -s * w / FT, "atmosphere/wind-east-fps": c * w / FT}
-            for k, val in shear_set.items():
-                sim.set(k, val)
-            parts[-1].events.append(Event(parts[-1].t_end, shear_set, label="windshear"))
+        while True:
+            label = next((lb for lb in reached if parts[-1].reason.startswith(lb)), None)
+            if label is None:
+                break
+            sim.remove_condition(reached.pop(label))
+            setter = next(fn for _, lb, fn in stages if lb == label)
+            values = setter(sim, path, params)
+            parts[-1].events.append(Event(parts[-1].t_end, values, label=label))
             rest = params["duration"] - parts[-1].t_end
-            if rest > 1.0:
-                parts.append(sim.run(rest, record_hz=10.0, progress=progress))
+            if rest <= 1.0:
+                break
+            parts.append(sim.run(rest, record_hz=10.0, progress=progress))
         df = pd.concat([parts[0].timeseries] + [p.timeseries.iloc[1:] for p in parts[1:]], ignore_index=True)
         last = parts[-1]
         reason = "completed" if last.reason.startswith("threshold") else last.reason
         res = SimResult(df, reason, last.t_end, sum((p.events for p in parts), []), self.vehicle, sim.dt)
         metrics, verdicts = self.assess(res, ap, plan)
         return ScenarioResult(self.name, params, res, metrics, verdicts)
+
+    @staticmethod
+    def _windshear(sim, path, params):
+        """The crosswind step, towards the right of the course, on top of any wind there is."""
+        c, s = math.cos(path.course), math.sin(path.course)
+        w = params["windshear_mps"]
+        values = {"atmosphere/wind-north-fps": sim.get("atmosphere/wind-north-fps") - s * w / FT,
+                  "atmosphere/wind-east-fps": sim.get("atmosphere/wind-east-fps") + c * w / FT}
+        for k, val in values.items():
+            sim.set(k, val)
+        return values
+
+    @staticmethod
+    def _approach_weather(sim, path, params):
+        """The steady wind and the Dryden turbulence of the approach."""
+        frm = math.radians(params["wind_from_deg"])
+        w = params["wind_mps"]
+        values = {"atmosphere/wind-north-fps": -w * math.cos(frm) / FT, "atmosphere/wind-east-fps": -w * math.sin(frm) / FT}
+        level = TURBULENCE[params["turbulence"]]
+        if level is not None:
+            w20, severity = level
+            values.update({"atmosphere/turb-type": 3.0,
+                           "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps": w20 * KT / FT,
+                           "atmosphere/turbulence/milspec/severity": float(severity)})
+        for k, val in values.items():
+            sim.set(k, val)
+        return values
 
     def _ftc_law(self, params, model, tr, plan, flaps0, sim):
         """Engage the fault-tolerant control path and add the law, on its sensors."""
