@@ -797,9 +797,12 @@ def cmd_envelope(args):
         return 0
     for c in env.cases:
         sm = env.summary(c)
-        print(f"{c}: mass {sm['mass_kg'] / 1000:.1f} t")
+        m = sm["mass_kg"]
+        print(f"{c}: mass " + (f"{m / 1000:.1f} t" if m >= 1000 else f"{m:.1f} kg"))
         for lv, pt in zip(env.levers, env.cases[c]["climb"]):
-            what = (f"climb {math.degrees(pt.gamma):+.2f} deg" if pt.feasible else f"no straight flight ({pt.reason})")
+            bound = [t for t in pt.limits if "search bound" in t]
+            what = (f"climb {math.degrees(pt.gamma):+.2f} deg" + (f" ({'; '.join(bound)})" if bound else "")
+                    if pt.feasible else f"no straight flight ({pt.reason})")
             print(f"  throttle <= {lv:.3f}: {what}")
         for key, name in (("min_control_speed", "minimum control speed"), ("min_level_speed", "minimum level speed")):
             pt = env.cases[c][key]

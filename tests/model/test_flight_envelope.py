@@ -178,3 +178,15 @@ def test_afcs_envelope_writes_the_numbers_and_the_figure_and_refuses_bad_input(t
                       (["envelope", "B747RECOVER", "--levers", "1,0.9"], "increasing")):
         assert main(bad) == 2, bad
         assert text in capsys.readouterr().err
+
+
+def test_an_optimum_on_a_search_bound_says_so_rather_than_passing_for_the_aircrafts_limit():
+    """The Aerosonde of Beard and McLain's table E.2 has a propeller of about six times its weight in
+    static thrust: its steepest straight climb lies beyond the 20 deg the search spans, and the point
+    says so."""
+    m = load("Aerosonde")
+    pt = max_climb(m, {}, 500.0, 45.0, 1.0)
+    assert pt.feasible and any("flight-path angle at the search bound" in s for s in pt.limits)
+    level = min_speed(m, {}, 500.0, 1.0, gamma=0.0)
+    assert level.feasible and not any("search bound" in s for s in level.limits)
+    assert any("angle of attack" in s for s in level.limits)                # it is the stall that limits

@@ -318,7 +318,7 @@ class Equilibria:
             why = why or reason
         return None, why
 
-    def solve(self, weights, speed=None, speed_range=(40.0, 300.0), gamma=None, gamma_range=(-0.35, 0.35),
+    def solve(self, weights, speed=None, speed_range=None, gamma=None, gamma_range=(-0.35, 0.35),
               lever=None, lever_max=None, bank=None, bank_range=None, turn_rate=None, objective=None):
         """One optimum: minimise ``weights . (V/100, gamma, bank)`` over the equilibria.
 
@@ -333,7 +333,9 @@ class Equilibria:
         speed, gamma, lever, bank, turn_rate : float, optional
             Held at these values (m/s, rad, throttle, rad, rad/s).
         speed_range, gamma_range : (float, float)
-            Otherwise within these.
+            Otherwise within these (the speeds by default the vehicle's
+            airspeed range); an optimum on one of them is reported in
+            ``limits`` as "at the search bound", not as the aircraft's limit.
         lever_max : float, optional
             Throttle at or below this (when `lever` is not given).
         bank_range : (float, float), optional
@@ -345,6 +347,9 @@ class Equilibria:
         EnvelopePoint
         """
         prob = self.prob
+        if speed_range is None:
+            lo_v, hi_v = prob.vehicle.envelope.airspeed
+            speed_range = (max(lo_v, 1.0), hi_v)
         lbx = np.concatenate([prob.lbz, [speed_range[0], gamma_range[0]] + ([-1.0] if self.turn else [])])
         ubx = np.concatenate([prob.ubz, [speed_range[1], gamma_range[1]] + ([1.0] if self.turn else [])])
         n = self.n_z
@@ -405,7 +410,13 @@ class Equilibria:
                 a, c = c, d
                 d = a + gr * (b - a)
         best = min(cache.values(), key=lambda t: t[0])
-        return self._point(best[1])
+        pt = self._point(best[1])
+        w = best[1]
+        for k, name, unit, scale in ((n, "airspeed", "m/s", 1.0), (n + 1, "flight-path angle", "deg", 180 / math.pi),
+                                     (3, "bank", "deg", 180 / math.pi)):
+            if lbx[k] < ubx[k] and (abs(w[k] - lbx[k]) < 1e-6 or abs(w[k] - ubx[k]) < 1e-6):
+                pt.limits.append(f"{name} at the search bound {w[k] * scale:.3g} {unit}")
+        return pt
 
     def _check(self, w, lbg, ubg, lbx, ubx):
         g = np.array(self._g(w), dtype=float).reshape(-1)
