@@ -83,6 +83,14 @@
   <property value="0">fcs/ftc/rudder-upper-cmd-rad</property>
   <property value="0">fcs/ftc/rudder-lower-cmd-rad</property>
   <property value="0">fcs/ftc/stabilizer-cmd-rad</property>
+  <!-- a pilot flying through the fault-tolerant laws (afcs fly -p control=andi or indi): the stick,
+       pedals and thrust lever as the laws read them; the laws move the surfaces, these only command
+       the laws (roll and flight-path rate with attitude hold, sideslip, thrust) -->
+  <property value="0">fcs/ftc/pilot-engaged</property>
+  <property value="0">fcs/ftc/pilot-roll-norm</property>
+  <property value="0">fcs/ftc/pilot-pitch-norm</property>
+  <property value="0">fcs/ftc/pilot-yaw-norm</property>
+  <property value="0">fcs/ftc/pilot-thrust-norm</property>
   <property value="0.0523599">fcs/b747/stabilizer-max-rad</property>
   <property value="-0.2094395">fcs/b747/stabilizer-min-rad</property>
   <property value="0.6981317">fcs/b747/aileron-rate-rad_sec</property>

@@ -32,12 +32,32 @@ def _free_udp_port():
 @pytest.mark.parametrize("name", [pytest.param(n, marks=() if n in QUICK else pytest.mark.long)
                                   for n in FLYABLE])
 def test_every_scenario_can_be_flown_and_a_ctrl_c_keeps_what_was_flown(name, tmp_path):
+    _fly_session(name, tmp_path)
+
+
+def test_with_a_fault_tolerant_law_the_pilot_commands_the_law():
+    """afcs fly recover-... -p control=andi: the packets reach the law as the pilot's commands (its
+    'piloted' log), not the surfaces the law moves."""
+    import pandas as pd
+
+    import tempfile
+    from pathlib import Path
+
+    with tempfile.TemporaryDirectory() as tmp:
+        out = _fly_session("recover-rudder-runaway", Path(tmp), ["-p", "control=andi"])
+        df = pd.read_csv(out / "timeseries.csv")
+    assert df["piloted"].iloc[-1] == 1.0 and df["piloted"].iloc[0] == 0.0
+
+
+def _fly_session(name, tmp_path, extra=()):
+    """afcs fly NAME against loopback sockets: the stream read, five pilot packets, then Ctrl-C; the
+    output folder, after checking what the session printed and kept."""
     fdm = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     fdm.bind(("127.0.0.1", 0))
     fdm.settimeout(0.2)
     ctrls_port = _free_udp_port()
     out = tmp_path / "out"
-    proc = subprocess.Popen([sys.executable, "-m", "afcs.cli", "fly", name, "--fg",
+    proc = subprocess.Popen([sys.executable, "-m", "afcs.cli", "fly", name, *extra, "--fg",
                              f"127.0.0.1:{fdm.getsockname()[1]}", "--ctrls", str(ctrls_port), "--out", str(out)],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, start_new_session=True)
     tx = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
@@ -76,6 +96,7 @@ def test_every_scenario_can_be_flown_and_a_ctrl_c_keeps_what_was_flown(name, tmp
     assert len(rows) >= 2                      # a header and what was flown
     info = json.loads((out / "metrics.json").read_text())
     assert info["partial"] is True and info["scenario"] == name
+    return out
 
 
 def test_a_scenario_without_a_vehicle_says_there_is_nothing_to_fly():

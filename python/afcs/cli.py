@@ -181,7 +181,8 @@ def cmd_list(args):
         print(f"  {s['name']:<27} {s['vehicle'] or '-':<12} {_short(s['description'], 70)}")
     print("\nCampaigns (afcs campaign NAME)")
     for c in data["campaigns"]:
-        print(f"  {c['name']:<19} {c['runs']:>4} runs ({c['quick_runs']:>2} with --quick)  {_short(c['description'], 56)}")
+        print(f"  {c['name']:<19} {c['runs']:>4} runs ({c['quick_runs']:>2} with --quick)  "
+              f"{_short(c['description'], 56)}")
     print("\nafcs show NAME for one in full, afcs list --json for everything")
     return 0
 
@@ -403,7 +404,10 @@ def cmd_fly(args):
     values = _parse_params(scenario, args.param)
     out = _run_dir(args.out, Path("out") / f"fly-{scenario.name}", args.force)
     host, port = parse_address(args.fg)
-    pilot = PilotInput(scenario.vehicle, args.ctrls, fg_host=host, listen=args.listen)
+    # with a fault-tolerant law the pilot commands the law (rate command, attitude hold), not the surfaces
+    ftc = scenario.vehicle == "B747RECOVER" and values.get("control", "baseline") != "baseline"
+    pilot = PilotInput(scenario.vehicle, args.ctrls, fg_host=host, listen=args.listen,
+                       mapping="B747RECOVER-ftc" if ftc else None)
 
     def take_controls(sim):
         if sim.vehicle.name == scenario.vehicle:

@@ -271,6 +271,15 @@ class FTCSettings:
         `start` s after the failure until `margin` s before the recovery
         phase ends (its last seconds are judged for stability). Empty: no
         excitation.
+    pilot : tuple of float
+        ``(roll_rate, gamma_rate, sideslip, deadband)``: a pilot flying
+        through the law (the ``pilot_*`` signals, ``afcs fly -p
+        control=andi``) commands a bank rate (rad/s at full stick) and a
+        flight-path angle rate (rad/s at full pull) whose integrals the
+        loops hold when the stick is centred (rate command, attitude hold),
+        a sideslip with the pedals (rad at full pedal, right pedal nose
+        right) and the total thrust with the lever; within `deadband` of
+        centre the stick and pedals are centred.
     protection : EnvelopeProtection, optional
         Envelope protection from the identified model (ANDI, or INDI with
         identification): after the identification phase, and again every
@@ -312,6 +321,7 @@ class FTCSettings:
     nis_pause: float = 10.0
     stabilizer_cutout: bool = True
     excitation: tuple = (math.radians(2.0), math.radians(2.0), 10.0, 12.0)
+    pilot: tuple = (math.radians(10.0), math.radians(2.0), math.radians(5.0), 0.05)
     protection: EnvelopeProtection | None = field(default_factory=lambda: EnvelopeProtection())
     monitor: MonitorSettings = field(default_factory=lambda: MonitorSettings(delay=0.02))
     stabilizer_monitor: MonitorSettings = field(
@@ -330,6 +340,9 @@ _EXCITATION_RATES = ((1.0, 0.09, 0.23), (0.4, 0.11, 0.27), (0.4, 0.13, 0.19))
 #: The identified envelope the laws log (NaN until it is found): minimum calibrated airspeed (m/s),
 #: largest climb gradient (rad), largest level-turn bank right and left (rad).
 ENVELOPE_LOGS = ("env_min_speed", "env_max_climb", "env_bank_right", "env_bank_left")
+
+#: What a pilot flying through the laws commands them with (vehicle signals, afcs.stream.PILOT_MAPS).
+PILOT_SIGNALS = ("pilot_engaged", "pilot_roll", "pilot_pitch", "pilot_yaw", "pilot_thrust")
 
 #: Regressor and virtual-control layout.
 _MOMENTS = (3, 4, 5)          # Cl, Cm, Cn among the identification's outputs
@@ -394,7 +407,7 @@ class _FlightPathFTC(Law):
         n_reg = 6 + len(self.surf) + len(self.eng)
         if self.prior.shape != (n_reg, 6):
             raise ParameterError(f"prior must be {n_reg} x 6 (state regressors, surfaces, engines x outputs)")
-        extra = ("vcas", "vt", "qbar", "h", "hdot", "vd", "flaps")
+        extra = ("vcas", "vt", "qbar", "h", "hdot", "vd", "flaps") + PILOT_SIGNALS
         sig = [e.position for e in self.eff] + [x for e in self.eff for x in (e.power, e.limit, e.enable) if x]
         self.measures = tuple(dict.fromkeys(ApproachGuidance.measures + FlightPathReconstruction.measures
                                             + extra + tuple(sig)))
@@ -404,7 +417,7 @@ class _FlightPathFTC(Law):
         self.logs = ApproachGuidance.logs + (
             "p_cmd", "q_cmd", "r_cmd", "gamma_cmd", "thrust_cmd", "shortfall_roll", "shortfall_pitch",
             "shortfall_yaw", "shortfall_thrust", "effectors_failed", "stab_cut", "beta_cmd", "wind_n", "wind_e", "nis",
-            "exciting") + tuple(f"id_{name}" for name in ID_LOGS) + ENVELOPE_LOGS
+            "exciting", "piloted") + tuple(f"id_{name}" for name in ID_LOGS) + ENVELOPE_LOGS
         self.alloc = Allocator(self.s.allocation, _PRIORITIES)
         if int(self.s.estimator_divisor) < 1:
             raise ParameterError("estimator_divisor must be a whole number >= 1")
@@ -493,6 +506,7 @@ class _FlightPathFTC(Law):
         self._rudder_used = 0.0
         self._gate_until = -math.inf
         self._anchored = False
+        self._pilot = None          # (bank, flight-path angle) the pilot's stick has set, while piloted
         self.envelope = None
         self.envelopes = []
         self.excited = 0.0          # s of identification excitation flown
@@ -571,6 +585,20 @@ class _FlightPathFTC(Law):
         vt = max(rec.vt, 30.0)
         vg = math.hypot(m["vn"], m["ve"])
         gamma = math.atan2(-m["vd"], max(vg, 1.0))
+        piloted = m["pilot_engaged"] > 0.5
+        if piloted:
+            # rate command, attitude hold: the stick moves the bank and flight-path targets the loops hold
+            p_rate, g_rate, _, dead = s.pilot
+            if self._pilot is None:
+                self._pilot = [m["phi"], gamma]
+            roll, pitch = m["pilot_roll"], m["pilot_pitch"]
+            if abs(roll) > dead:
+                self._pilot[0] = _clip(self._pilot[0] + roll * p_rate * dt, -math.radians(35.0), math.radians(35.0))
+            if abs(pitch) > dead:
+                self._pilot[1] = _clip(self._pilot[1] + pitch * g_rate * dt, -0.25, 0.25)
+            g["phi_cmd"] = self._pilot[0]
+        else:
+            self._pilot = None
         env, prot = self.envelope, s.protection
         if env is not None:
             # envelope protection: the guidance's commands kept inside the identified envelope
@@ -580,8 +608,13 @@ class _FlightPathFTC(Law):
             hi_b = max(env.bank_right - prot.bank_margin, 0.0) if math.isfinite(env.bank_right) else 0.0
             g["phi_cmd"] = _clip(g["phi_cmd"], lo_b, hi_b)
         gamma_c = math.asin(_clip(g["hdot_cmd"] / max(vg, 30.0), -0.25, 0.25))
+        if piloted:
+            gamma_c = self._pilot[1]
         if env is not None and math.isfinite(env.max_climb):
             gamma_c = min(gamma_c, env.max_climb - prot.gamma_margin)
+        if piloted:
+            # the targets stay where the protection holds them (no stick wind-up beyond the envelope)
+            self._pilot[0], self._pilot[1] = g["phi_cmd"], gamma_c
         e_g = gamma_c - gamma
         # no elevator left: pitch only at the stabiliser's trim rate, so the loops slow down
         elevators = self._elevators
@@ -617,7 +650,10 @@ class _FlightPathFTC(Law):
         psi_dot = G0 * math.tan(phi) / vt
         p_c = phi_dot - psi_dot * st
         q_c = theta_dot * cf + psi_dot * sf * ct
-        r_c = -theta_dot * sf + psi_dot * cf * ct + k_b * (rec.beta - self._beta_relief(m, est, avail))
+        beta_c = self._beta_relief(m, est, avail)
+        if piloted and abs(m["pilot_yaw"]) > s.pilot[3]:
+            beta_c -= m["pilot_yaw"] * s.pilot[2]           # right pedal: nose right, the sideslip negative
+        r_c = -theta_dot * sf + psi_dot * cf * ct + k_b * (rec.beta - beta_c)
         # no excitation without thrust margin (the engines' mean lever, not a differential): its drag
         # would cost a speed the engines cannot give back
         live = self.lever[~self._engine_out[self._eng_a]] if self.eng else self.lever
@@ -640,7 +676,10 @@ class _FlightPathFTC(Law):
         t_cmd = thrust_now + geo.mass * (vdot_c - vdot) / max(math.cos(rec.alpha), 0.5)
         n_eng = max(int(avail[self.eng].sum()), 1)
         t_lo, t_hi = n_eng * self.engine_model.idle * self.tmax, n_eng * self.tmax
-        if t_lo < t_cmd < t_hi or (t_cmd >= t_hi and e_v < 0) or (t_cmd <= t_lo and e_v > 0):
+        if piloted:
+            # the lever sets the total thrust; the allocation shares it (and its differential) out
+            t_cmd = t_lo + (t_hi - t_lo) * _clip(m["pilot_thrust"], 0.0, 1.0)
+        elif t_lo < t_cmd < t_hi or (t_cmd >= t_hi and e_v < 0) or (t_cmd <= t_lo and e_v > 0):
             self.i_speed = _clip(self.i_speed + e_v * dt, -200.0, 200.0)
         # -- inversion and allocation
         qs = qbar * geo.area
@@ -686,6 +725,7 @@ class _FlightPathFTC(Law):
                    shortfall_thrust=float(sf_[3]), effectors_failed=float(failed.sum() + self._engine_out.sum()),
                    stab_cut=self.cut, beta_cmd=self.beta_c, wind_n=float(rec.wind[0]), wind_e=float(rec.wind[1]), nis=rec.nis)
         out["exciting"] = 1.0 if exciting else 0.0
+        out["piloted"] = 1.0 if piloted else 0.0
         envd = self.envelope
         for name, key in zip(ENVELOPE_LOGS, ("min_speed", "max_climb", "bank_right", "bank_left")):
             out[name] = getattr(envd, key) if envd is not None else math.nan
@@ -912,5 +952,5 @@ class IncrementalNDI(_FlightPathFTC):
         return B, v, pos_f
 
 
-__all__ = ["AdaptiveNDI", "ENVELOPE_LOGS", "Effector", "EngineModel", "EnvelopeProtection", "FTCSettings", "ID_LOGS",
+__all__ = ["AdaptiveNDI", "ENVELOPE_LOGS", "PILOT_SIGNALS", "Effector", "EngineModel", "EnvelopeProtection", "FTCSettings", "ID_LOGS",
            "IncrementalNDI", "id_parameter"]

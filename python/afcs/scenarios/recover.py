@@ -338,7 +338,8 @@ class RecoverScenario(Scenario):
         """The steady wind and the Dryden turbulence of the approach."""
         frm = math.radians(params["wind_from_deg"])
         w = params["wind_mps"]
-        values = {"atmosphere/wind-north-fps": -w * math.cos(frm) / FT, "atmosphere/wind-east-fps": -w * math.sin(frm) / FT}
+        values = {"atmosphere/wind-north-fps": -w * math.cos(frm) / FT,
+                  "atmosphere/wind-east-fps": -w * math.sin(frm) / FT}
         level = TURBULENCE[params["turbulence"]]
         if level is not None:
             w20, severity = level

@@ -288,6 +288,8 @@ SENSOR_GROUPS = {
     "engines": tuple(f"engine{n}.thrust" for n in range(1, 5)),
     "systems": tuple(f"{s.replace('-', '_')}.power" for s in B747_SURFACES)
     + ("rudder_upper_limit", "rudder_lower_limit", "outboard_aileron_enable", "flaps"),
+    # the pilot's stick, pedals and lever as the laws read them (afcs fly), exact
+    "pilot": ("pilot_engaged", "pilot_roll", "pilot_pitch", "pilot_yaw", "pilot_thrust"),
 }
 
 _D = math.radians
@@ -325,7 +327,7 @@ def _spec(group, name):
         return SENSOR_DEFAULTS["surface"]
     if group == "engines":
         return SENSOR_DEFAULTS["thrust"]
-    if group == "systems":
+    if group in ("systems", "pilot"):
         return SensorSpec()
     return SENSOR_DEFAULTS[_SAME.get(name, name)]
 

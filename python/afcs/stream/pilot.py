@@ -33,6 +33,10 @@ PILOT_MAPS = {
                     ("rudder_cmd", "rudder", None, -1.0, 0.0),
                     *[(f"throttle{n}", "throttle", n - 1, 1.0, 0.0) for n in range(1, 5)],
                     ("flap_cmd", "flaps", None, math.radians(30.0), 0.0)],
+    # a pilot through the fault-tolerant laws (afcs.laws.ndi): stick and pedals command them, they fly
+    "B747RECOVER-ftc": [("pilot_engaged", None, None, 0.0, 1.0), ("pilot_roll", "aileron", None, 1.0, 0.0),
+                        ("pilot_pitch", "elevator", None, -1.0, 0.0), ("pilot_yaw", "rudder", None, 1.0, 0.0),
+                        ("pilot_thrust", "throttle", 0, 1.0, 0.0)],
     # stick travel of systems/CH47-controls.xml: longitudinal and lateral +-13 cm (aft positive),
     # pedals +-8 cm, collective 0-21.8 cm on the first throttle lever
     "CH47": [("longitudinal", "elevator", None, -0.13, 0.0), ("lateral", "aileron", None, 0.13, 0.0),
@@ -76,6 +80,9 @@ class PilotInput(Law):
         The FlightGear host whose packets are accepted (resolved now).
     listen : str
         Address to bind; 127.0.0.1 by default.
+    mapping : str, optional
+        The :data:`PILOT_MAPS` entry, when not the vehicle's own (e.g.
+        ``"B747RECOVER-ftc"``: the pilot commands the fault-tolerant laws).
     rate_hz : float
         How often the socket is read and the inputs written, Hz. The law
         is ``rate_free``: on a vehicle whose JSBSim rate it does not divide
@@ -96,10 +103,11 @@ class PilotInput(Law):
     #: No dynamics tied to the rate: the simulation may run it at the nearest whole divisor of its rate.
     rate_free = True
 
-    def __init__(self, vehicle, port, fg_host="127.0.0.1", listen="127.0.0.1", rate_hz=50.0):
-        if vehicle not in PILOT_MAPS:
-            raise StreamError(f"no pilot mapping for {vehicle!r}; known: {', '.join(sorted(PILOT_MAPS))}")
-        self.map = PILOT_MAPS[vehicle]
+    def __init__(self, vehicle, port, fg_host="127.0.0.1", listen="127.0.0.1", rate_hz=50.0, mapping=None):
+        mapping = mapping or vehicle
+        if mapping not in PILOT_MAPS:
+            raise StreamError(f"no pilot mapping for {mapping!r}; known: {', '.join(sorted(PILOT_MAPS))}")
+        self.map = PILOT_MAPS[mapping]
         self.commands = tuple(sig for sig, *_ in self.map)
         # the scales that name a property: (sign, property) read with the measurements
         self._scales = [_scale(sc) for _, _, _, sc, _ in self.map]

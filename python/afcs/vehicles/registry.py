@@ -262,6 +262,16 @@ def _b747_signals():
                description="1: each surface takes its fault-tolerant-control command (ftc.<surface>)"),
         Signal("ftc.stabilizer", "fcs/ftc/stabilizer-cmd-rad", "rad", writable=True,
                description="stabiliser command of the fault-tolerant laws"),
+        Signal("pilot_engaged", "fcs/ftc/pilot-engaged", "1", writable=True,
+               description="1: a pilot commands the fault-tolerant laws (their guidance's commands set aside)"),
+        Signal("pilot_roll", "fcs/ftc/pilot-roll-norm", "1", writable=True,
+               description="the pilot's stick to the fault-tolerant laws: -1 left .. 1 right (roll rate)"),
+        Signal("pilot_pitch", "fcs/ftc/pilot-pitch-norm", "1", writable=True,
+               description="the pilot's stick: -1 push .. 1 pull (flight-path rate)"),
+        Signal("pilot_yaw", "fcs/ftc/pilot-yaw-norm", "1", writable=True,
+               description="the pilot's pedals: -1 left .. 1 right (sideslip)"),
+        Signal("pilot_thrust", "fcs/ftc/pilot-thrust-norm", "1", writable=True,
+               description="the pilot's thrust lever: 0 idle .. 1 TOGA (total thrust)"),
     ]
     for n in (2, 3):
         out.append(Signal(f"stab_cutout{n}", f"fcs/stabilizer-trim-cutout[{n}]", "1", writable=True,
