@@ -98,3 +98,19 @@ def test_a_law_on_sensors_sees_the_sensed_values(hover):
     sim.run(0.1)
     assert law.seen["p"] == pytest.approx(sim.get("p") + 0.01, abs=1e-9)
     assert law.seen["phi"] == pytest.approx(sim.get("phi") - 0.02, abs=1e-9)
+
+
+def test_a_passthrough_group_is_the_truth_and_leaves_the_other_sensors_draws_as_they_were():
+    from afcs.sim.sensors import SensorGroup, SensorSpec, SensorSuite
+
+    gyro = SensorGroup("gyros", {"p": SensorSpec(noise=0.01, bias_std=0.02), "q": SensorSpec(noise=0.01)})
+    pilot = SensorGroup("pilot", {"stick": SensorSpec()}, passthrough=True)
+    plain, mixed = SensorSuite([gyro], seed=3), SensorSuite([gyro, pilot], seed=3)
+    plain.bind(("p", "q"), 50.0)
+    mixed.bind(("p", "stick", "q"), 50.0)
+    plain.reset([0.1, 0.2])
+    mixed.reset([0.1, 0.5, 0.2])
+    for _ in range(20):
+        a = plain.measure([0.1, 0.2])
+        b = mixed.measure([0.1, 0.5, 0.2])
+        assert b[1] == 0.5 and [b[0], b[2]] == a

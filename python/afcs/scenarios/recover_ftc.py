@@ -351,7 +351,8 @@ def b747_sensors(seed=0, noise=1.0, bias=1.0, delay=1.0, lost=()):
     for gname, names in SENSOR_GROUPS.items():
         if gname in lost:
             continue
-        groups.append(SensorGroup(gname, {n: _spec(gname, n) for n in names}).scaled(noise, bias, delay))
+        groups.append(SensorGroup(gname, {n: _spec(gname, n) for n in names},
+                                  passthrough=gname == "pilot").scaled(noise, bias, delay))
     return SensorSuite(groups, seed=seed)
 
 

@@ -88,12 +88,18 @@ class SensorGroup:
     description : str
     source : str
         Where the numbers come from.
+    passthrough : bool
+        The truth itself, outside the suite's random streams: commands a
+        person gives (the pilot's stick as a law reads it), not measured
+        quantities. Adding such a group leaves every other sensor's noise
+        and biases as they were for the same seed.
     """
 
     name: str
     specs: dict = field(default_factory=dict)
     description: str = ""
     source: str = ""
+    passthrough: bool = False
 
     def scaled(self, noise=1.0, bias=1.0, delay=1.0):
         """The same group with noise, biases (and drifts) and delays multiplied by the factors (0: ideal)."""
@@ -163,6 +169,9 @@ class SensorSuite:
             raise ParameterError(f"no sensor measures {', '.join(lost)} (sensors: "
                                  f"{', '.join(g.name for g in self.groups) or 'none'})")
         self._names = tuple(names)
+        passthrough = {n for g in self.groups if g.passthrough for n in g.specs}
+        # the channels the random streams are drawn for, in bound order
+        self._drawn = np.array([k for k, n in enumerate(self._names) if n not in passthrough], dtype=int)
         specs = [self.spec(n) for n in self._names]
         self._noise = np.array([s.noise for s in specs])
         self._bias0 = np.array([s.bias for s in specs])
@@ -186,10 +195,13 @@ class SensorSuite:
     def reset(self, truth):
         """Start a run: draw the biases, fill the delay lines with `truth` (values in bound order)."""
         self._rng = np.random.default_rng(self.seed)
-        n = len(self._names)
-        self.bias = self._bias0 + self._bias_std * self._rng.standard_normal(n)
+        n, d = len(self._names), self._drawn
+        self.bias = self._bias0.copy()
+        self.bias[d] += self._bias_std[d] * self._rng.standard_normal(d.size)
         sig = self._q_m / np.sqrt(np.maximum(1.0 - self._phi_m ** 2, 1e-300))
-        self.drift = sig * self._rng.standard_normal(n) if self._any_markov else np.zeros(n)
+        self.drift = np.zeros(n)
+        if self._any_markov:
+            self.drift[d] = sig[d] * self._rng.standard_normal(d.size)
         x = np.asarray(truth, dtype=float)
         self._buf = np.tile(x, (self._depth, 1))
         self._k = 0
@@ -199,11 +211,12 @@ class SensorSuite:
         self._k = k = (self._k + 1) % self._depth
         self._buf[k] = truth
         x = self._buf[(k - self._delay) % self._depth, self._cols] + self.bias
+        d = self._drawn
         if self._any_markov:
-            self.drift = self._phi_m * self.drift + self._q_m * self._rng.standard_normal(len(x))
+            self.drift[d] = self._phi_m[d] * self.drift[d] + self._q_m[d] * self._rng.standard_normal(d.size)
             x = x + self.drift
         if self._any_noise:
-            x = x + self._noise * self._rng.standard_normal(len(x))
+            x[d] = x[d] + self._noise[d] * self._rng.standard_normal(d.size)
         if self._q_idx.size:
             q, r = self._q_idx, self._q_res
             x[q] = np.round(x[q] / r) * r
