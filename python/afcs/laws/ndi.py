@@ -279,7 +279,10 @@ class FTCSettings:
         loops hold when the stick is centred (rate command, attitude hold),
         a sideslip with the pedals (rad at full pedal, right pedal nose
         right) and the total thrust with the lever; within `deadband` of
-        centre the stick and pedals are centred.
+        centre the stick and pedals are centred. The bank target stays
+        within 35 deg and the flight-path target within +-0.25 rad (and both
+        inside the envelope protection); the speed is the pilot's, through
+        the lever.
     protection : EnvelopeProtection, optional
         Envelope protection from the identified model (ANDI, or INDI with
         identification): after the identification phase, and again every
@@ -952,5 +955,5 @@ class IncrementalNDI(_FlightPathFTC):
         return B, v, pos_f
 
 
-__all__ = ["AdaptiveNDI", "ENVELOPE_LOGS", "PILOT_SIGNALS", "Effector", "EngineModel", "EnvelopeProtection", "FTCSettings", "ID_LOGS",
-           "IncrementalNDI", "id_parameter"]
+__all__ = ["AdaptiveNDI", "ENVELOPE_LOGS", "Effector", "EngineModel", "EnvelopeProtection", "FTCSettings", "ID_LOGS",
+           "IncrementalNDI", "PILOT_SIGNALS", "id_parameter"]

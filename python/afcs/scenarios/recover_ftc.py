@@ -15,7 +15,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from ..fdd.aero_id import AircraftGeometry, model_derivatives
-from ..laws.ndi import AdaptiveNDI, Effector, EngineModel, FTCSettings, IncrementalNDI
+from ..laws.ndi import PILOT_SIGNALS, AdaptiveNDI, Effector, EngineModel, FTCSettings, IncrementalNDI
 from ..sim.sensors import SensorGroup, SensorSpec, SensorSuite
 from ..units import FT, G0
 from ..vehicles.registry import B747_SURFACES
@@ -289,7 +289,7 @@ SENSOR_GROUPS = {
     "systems": tuple(f"{s.replace('-', '_')}.power" for s in B747_SURFACES)
     + ("rudder_upper_limit", "rudder_lower_limit", "outboard_aileron_enable", "flaps"),
     # the pilot's stick, pedals and lever as the laws read them (afcs fly), exact
-    "pilot": ("pilot_engaged", "pilot_roll", "pilot_pitch", "pilot_yaw", "pilot_thrust"),
+    "pilot": PILOT_SIGNALS,
 }
 
 _D = math.radians
