@@ -32,7 +32,10 @@ def _free_udp_port():
 @pytest.mark.parametrize("name", [pytest.param(n, marks=() if n in QUICK else pytest.mark.long)
                                   for n in FLYABLE])
 def test_every_scenario_can_be_flown_and_a_ctrl_c_keeps_what_was_flown(name, tmp_path):
-    _fly_session(name, tmp_path)
+    out = _fly_session(name, tmp_path)
+    info = json.loads((out / "metrics.json").read_text())
+    assert info["partial"] is True and info["scenario"] == name
+    assert len((out / "timeseries.csv").read_text().splitlines()) >= 2      # a header and what was flown
 
 
 def test_with_a_fault_tolerant_law_the_pilot_commands_the_law():
