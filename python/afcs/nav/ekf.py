@@ -179,6 +179,12 @@ class LooseEKF:
         T = self._acc_t
         if T <= 0.0:
             return
+        phi, qd = self._transition(T)
+        self.P = phi @ self.P @ phi.T + 0.5 * (phi @ qd @ phi.T + qd)
+        self._acc_t, self._acc_dv = 0.0, np.zeros(3)
+
+    def _transition(self, T):
+        """The 15-state ``Phi`` over `T` s (second order in ``F T``) and its ``Qc T`` (both 15 x 15)."""
         st = self.ins.state
         F = error_dynamics(st.lat, st.h, st.v, self._acc_dv / T, dcm_from_quat(st.q))
         if self.ins.hold_height is not None:
@@ -195,9 +201,7 @@ class LooseEKF:
             qc[5] = 0.0
         # Q = Phi G Qc G^T Phi^T T to first order (trapezoid): the white noise enters velocity and
         # attitude in the l-frame, isotropic, so R Qc R^T = Qc
-        qd = np.diag(qc) * T
-        self.P = phi @ self.P @ phi.T + 0.5 * (phi @ qd @ phi.T + qd)
-        self._acc_t, self._acc_dv = 0.0, np.zeros(3)
+        return phi, np.diag(qc) * T
 
     def _at(self, t):
         """The INS solution stored at time `t` (linear between samples)."""
