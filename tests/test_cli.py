@@ -291,7 +291,7 @@ def test_list_is_a_short_table_and_show_gives_one_in_full(tmp_path, capsys, monk
     assert "    min_height_m " in text and "figures: attitude.png, motors.png" in text
     assert main(["show", "CH47"]) == 0
     text = capsys.readouterr().out
-    assert "collective" in text and "failure channels: none" in text and "ch47-cable-failure" in text
+    assert "collective" in text and "failures/gnss/outage" in text and "ch47-cable-failure" in text
     assert main(["show", "ch47-envelope"]) == 0
     assert "360 runs" in capsys.readouterr().out
     assert main(["show", "no-such-thing"]) == 2

@@ -28,6 +28,8 @@
       below the CG; our assumption, for resting on the ground only) keep
       JSBSim's ground model content; flight starts in the air.
   Failure channels: none yet (the QFT issue adds actuator models).
+  Navigation sensor faults (systems/navigation-sensors.xml): GNSS outage,
+  satellites tracked, gyro bias steps (failures/gnss/..., failures/imu/...).
 -->
 <fdm_config name="Aerosonde" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -75,6 +77,7 @@
   </ground_reactions>
   <propulsion/>
   <system file="Aerosonde-controls"/>
+  <system file="navigation-sensors"/>
   <aerodynamics>
     <!-- Lift blending sigma(alpha) and the two lift laws (Beard and McLain
          eqs 4.9-4.10): linear below stall, flat plate 2 sign(a) sin^2 a cos a above. -->

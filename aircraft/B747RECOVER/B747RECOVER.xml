@@ -59,6 +59,8 @@
   Failure channels (systems/B747RECOVER-failures.xml): hydraulic systems,
   engine separation, stuck ailerons and elevators, rudder and stabiliser
   runaways, loss of the fin, right-wing leading-edge damage.
+  Navigation sensor faults (systems/navigation-sensors.xml): GNSS outage,
+  satellites tracked, gyro bias steps (failures/gnss/..., failures/imu/...).
 -->
 <fdm_config name="B747RECOVER" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -166,6 +168,7 @@
   <system file="B747RECOVER-controls"/>
   <system file="B747RECOVER-engines"/>
   <system file="B747RECOVER-aero-data"/>
+  <system file="navigation-sensors"/>
   <external_reactions>
     <!-- thrust at the pylons: inclined 2.5 deg up, toed in 2 deg (CR-114494) -->
     <force name="engine1" frame="BODY">

@@ -26,6 +26,8 @@
   the coupled run writes their sling forces.
   Failure channels: none on the helicopter itself (the cable and hook
   failures belong to the sling system of the coupled run).
+  Navigation sensor faults (systems/navigation-sensors.xml): GNSS outage,
+  satellites tracked, gyro bias steps (failures/gnss/..., failures/imu/...).
 -->
 <fdm_config name="CH47" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -93,6 +95,7 @@
   <system file="CH47-afcs"/>
   <system file="CH47-controls"/>
   <system file="CH47-rotors"/>
+  <system file="navigation-sensors"/>
   <external_reactions>
     <force name="front-x" frame="BODY">
       <function> <property>propulsion/ch47/front/X-lbs</property> </function>

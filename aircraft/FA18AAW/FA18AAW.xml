@@ -46,6 +46,8 @@
       model content; flight starts in the air.
   Failure channels: JSBSim's actuator malfunctions on every surface
     (fcs/<surface>/malfunction/...).
+  Navigation sensor faults (systems/navigation-sensors.xml): GNSS outage,
+  satellites tracked, gyro bias steps (failures/gnss/..., failures/imu/...).
 -->
 <fdm_config name="FA18AAW" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -99,6 +101,7 @@
   <propulsion/>
   <system file="FA18AAW-controls"/>
   <system file="FA18AAW-aeroelastic"/>
+  <system file="navigation-sensors"/>
   <aerodynamics>
     <function name="aero/fa18/cl-rigid">
       <description>CL(3 deg) + CL_alpha (alpha - 3 deg) + CL_q c/2V q (0 in the fit) + CL_dstab dstab + CL_dtef dtef</description>

@@ -37,6 +37,8 @@
     failures/rotor[i]/effectiveness  0..1  fraction of thrust rotor i still gives
     failures/rotor[i]/prop-damage    0..1  fraction of rotor i's thrust lost at any speed
     failures/rotors/effectiveness    0..1  fraction of thrust all rotors still give
+  Navigation sensor faults (systems/navigation-sensors.xml): GNSS outage,
+  satellites tracked, gyro bias steps (failures/gnss/..., failures/imu/...).
 -->
 <fdm_config name="QballX4" version="2.0" release="BETA"
             xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
@@ -114,6 +116,7 @@
   <system file="QballX4-motors"/>
   <system file="QballX4-drag"/>
   <system file="QballX4-stabiliser"/>
+  <system file="navigation-sensors"/>
 
   <!-- No aerodynamic coefficients: drag is in external_reactions. The empty
        body axes only make the axis system explicit. -->

@@ -129,3 +129,29 @@ def test_a_run_that_stops_before_the_failure_is_not_recovered_and_raises_nothing
     df = pd.DataFrame({"t": [0.0, 0.02, 0.04]})
     m = CableFailureScenario.assess(df, suspension(2), {})
     assert m["recovered"] == 0.0 and math.isnan(m["ads33_level"])
+
+
+def test_on_a_tactical_ins_the_pilot_recovers_as_on_the_truth(book_case):
+    """nav=ins: the PID pilot holds speed, height and heading on the GNSS-aided INS's solution through the
+    front-hook failure. The verdicts are the truth run's, the peak pitch rate within 5 % of it (the
+    failure transient is the aircraft's, not the navigation's), and the solution stays within metres and a
+    few degrees of the truth (the initial heading error of a transfer alignment, 2 deg 1 sigma)."""
+    ins = get_scenario("ch47-cable-failure").run(speed_kt=50.0, load_kg=2000.0, suspension=2, reaction_s=1.0,
+                                                  nav="ins")
+    m, ref = ins.metrics, book_case.metrics
+    assert [v.passed for v in ins.verdicts] == [v.passed for v in book_case.verdicts]
+    assert m["peak_pitch_rate_deg_s"] == pytest.approx(ref["peak_pitch_rate_deg_s"], rel=0.05)
+    assert 0.1 < m["nav.max_horizontal_error"] < 6.0
+    assert m["nav.max_attitude_error"] < 0.1
+    # the pilot flew on the solution: its small errors moved the flight (not bit for bit the truth run)
+    assert m["max_sling_tension_n"] != ref["max_sling_tension_n"]
+
+
+def test_navigation_options_are_refused_on_the_truth_and_unknown_grades_anywhere():
+    sc = get_scenario("ch47-cable-failure")
+    with pytest.raises(ParameterError, match="nav=ins"):
+        sc.run(nav_imu="consumer")
+    with pytest.raises(ParameterError):
+        sc.run(nav="gps")
+    with pytest.raises(Exception, match="IMU grade"):
+        sc.run(nav="ins", nav_imu="quantum")

@@ -14,7 +14,7 @@ from afcs.scenarios import get_scenario
 
 class _Probe(Law):
     rate_hz = 20.0
-    measures = ("lat", "lon", "h", "psi", "phi", "vcas")
+    measures = ("lat", "lon", "x", "y", "h", "psi", "phi", "vcas")
     commands = ()
     logs = ()
 
@@ -28,8 +28,9 @@ class _Probe(Law):
 
 def _truth(**over):
     m = {"lat": 0.9, "lon": 0.08, "h_ell": 950.0, "h": 900.0, "vn": 0.0, "ve": 100.0, "vd": 0.0, "phi": 0.0,
-         "theta": 0.02, "psi": math.pi / 2, "p_i": 0.0, "q_i": 0.0, "r_i": 0.0, "fx_cg": 0.0, "fy_cg": 0.0,
-         "fz_cg": -9.81, "vcas": 100.0, "p": 0.0, "q": 0.0, "r": 0.0}
+         "theta": 0.02, "psi": math.pi / 2, "sensors/imu/gyro-x-rad_sec": 0.0, "sensors/imu/gyro-y-rad_sec": 0.0,
+         "sensors/imu/gyro-z-rad_sec": 0.0, "fx_cg": 0.0, "fy_cg": 0.0, "fz_cg": -9.81, "vcas": 100.0, "p": 0.0,
+         "q": 0.0, "r": 0.0, "x": 120.0, "y": -40.0, "sensors/gnss/tracking-limit": 32.0}
     m.update(over)
     return m
 
@@ -45,11 +46,17 @@ def test_the_law_reads_the_navigation_solution_and_the_rest_as_it_was():
     # the initial errors drawn (a transfer alignment's): the law sees the solution, not the truth
     assert first["lat"] == st.lat != m["lat"] and first["psi"] == pytest.approx(st.euler[2] % (2 * math.pi))
     assert first["h"] == pytest.approx(m["h"] + st.h - m["h_ell"])
+    # north and east of the start: the truth's moved by the solution's position error
+    from afcs.nav.frames import radii
+    mm, nn = radii(m["lat"])
+    assert first["x"] == pytest.approx(m["x"] + (st.lat - m["lat"]) * (mm + m["h_ell"]), abs=1e-9)
+    assert first["y"] == pytest.approx(m["y"] + (st.lon - m["lon"]) * (nn + m["h_ell"]) * math.cos(m["lat"]), abs=1e-9)
+    assert abs(first["x"] - m["x"]) > 0.1                   # the initial error is metres, not nothing
     assert first["vcas"] == m["vcas"]                          # air data is not the INS's
     for k in range(1, 5):
         w.step(k / 40.0, m)
     assert len(w.law.seen) == 3                               # the law at its own 20 Hz
-    assert set(NAV_REPLACES) >= {"lat", "lon", "h", "phi", "theta", "psi", "p", "q", "r"}
+    assert set(NAV_REPLACES) >= {"lat", "lon", "x", "y", "h", "phi", "theta", "psi", "p", "q", "r"}
     with pytest.raises(ParameterError, match="whole divisor"):
         OnNavigation(type("Fast", (_Probe,), {"rate_hz": 80.0})(), nav)
 

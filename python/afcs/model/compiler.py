@@ -895,6 +895,9 @@ class Compiler:
             "velocities/u-fps": lambda: self.uvw[0], "velocities/v-fps": lambda: self.uvw[1],
             "velocities/w-fps": lambda: self.uvw[2], "velocities/p-rad_sec": lambda: self.pqr[0],
             "velocities/q-rad_sec": lambda: self.pqr[1], "velocities/r-rad_sec": lambda: self.pqr[2],
+            # the body's rate relative to the inertial frame (what a gyro senses): JSBSim's vPQRi
+            "velocities/pi-rad_sec": lambda: self._pqr_i()[0], "velocities/qi-rad_sec": lambda: self._pqr_i()[1],
+            "velocities/ri-rad_sec": lambda: self._pqr_i()[2],
             "velocities/p-aero-rad_sec": lambda: self.pqr[0], "velocities/q-aero-rad_sec": lambda: self.pqr[1],
             "velocities/r-aero-rad_sec": lambda: self.pqr[2],
             "velocities/v-north-fps": lambda: v_ned[0], "velocities/v-east-fps": lambda: v_ned[1],
@@ -1095,6 +1098,11 @@ class Compiler:
             d = ca.vertcat(*dirs)
             m = m + ca.mtimes(self._frame(frame), magnitude * d)
         self.f_ext, self.m_ext = f, m
+
+    def _pqr_i(self):
+        """Body rates relative to the inertial frame: relative to the Earth plus its rotation, body axes."""
+        tec2b = ca.mtimes(self.tb2l.T, self.tec2l)
+        return self.pqr + ca.mtimes(tec2b, ca.vertcat(0.0, 0.0, planet.OMEGA))
 
     def _eom(self, f, m):
         """Body-axis 6-DoF equations on the rotating WGS84 Earth (as JSBSim)."""

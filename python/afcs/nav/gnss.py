@@ -102,14 +102,16 @@ class GnssReceiver:
     def in_outage(self, t):
         return any(a <= t < b for a, b in self.outages)
 
-    def measure(self, t, lat, lon, h, v):
-        """Take a fix of the truth at `t` (call at the fix times); it is delivered `latency` s later."""
+    def measure(self, t, lat, lon, h, v, available=True):
+        """Take a fix of the truth at `t` (call at the fix times); it is delivered `latency` s later.
+
+        `available` False drops it (a failure: too few satellites, no signal), as an outage does."""
         a = self.accuracy
         m, n = radii(lat)
         e = self.rng.normal(size=6)          # drawn in an outage too: the other fixes keep their noise
         fix = GnssFix(t, lat + a.horizontal * e[1] / (m + h), lon + a.horizontal * e[0] / ((n + h) * math.cos(lat)),
                       h + a.vertical * e[2], np.asarray(v, dtype=float) + a.velocity * e[3:6])
-        if not self.in_outage(t):
+        if available and not self.in_outage(t):
             self._pending.append(fix)
 
     def due(self, t):

@@ -22,13 +22,15 @@ from ..errors import ParameterError
 from ..laws.base import Law
 from ..validation import check_numbers
 from .ekf import LooseEKF, LooseSettings, nav_errors
+from .ranging import RangingReceiver, RangingSettings
 from .frames import earth_rate_l, radii, transport_rate_l
 from .gnss import GnssReceiver, get_gnss
 from .imu import Imu, get_grade
 from .rotations import dcm_from_euler, dcm_from_quat, quat_from_dcm, quat_from_rotvec, quat_multiply
 from .strapdown import NavState
+from .tight import TightEKF
 
-__all__ = ["NAV_LOGS", "NAV_REPLACES", "NavSettings", "Navigator", "OnNavigation"]
+__all__ = ["GYRO_OUTPUTS", "NAV_LOGS", "TRACKING_LIMIT", "NavStats", "NAV_REPLACES", "NavSettings", "Navigator", "OnNavigation"]
 
 #: What a Navigator logs (SI): its solution, its errors against the truth (north, east, down position in
 #: m; velocity and attitude error magnitudes), its 1-sigma bounds, NEES and whether a fix came.
@@ -63,6 +65,12 @@ class NavSettings:
     lever_arm : tuple
         The IMU's position from the centre of mass, body axes, m.
     filter : LooseSettings
+    coupling : {"loose", "tight"}
+        Loosely coupled on the receiver's fixes (`gnss`), or tightly coupled on the pseudoranges and
+        rates of the satellites tracked (:class:`afcs.nav.tight.TightEKF`; `ranging` sets the
+        receiver, `gnss` only switches aiding on).
+    ranging : RangingSettings
+        The ranging receiver of tight coupling.
     """
 
     imu: object = "tactical"
@@ -75,9 +83,15 @@ class NavSettings:
     initial_errors: bool = True
     lever_arm: tuple = (0.0, 0.0, 0.0)
     filter: LooseSettings = field(default_factory=LooseSettings)
+    coupling: str = "loose"
+    ranging: RangingSettings = field(default_factory=RangingSettings)
 
     def __post_init__(self):
         check_numbers(self)
+        if self.coupling not in ("loose", "tight"):
+            raise ParameterError(f"coupling {self.coupling!r}: 'loose' or 'tight'")
+        if self.coupling == "tight" and self.latency != 0.0:
+            raise ParameterError("tight coupling takes its measurements without latency (latency 0)")
         # the names and rates checked here, where they are given, not at the run's first step
         if isinstance(self.imu, str):
             get_grade(self.imu)
@@ -99,8 +113,57 @@ class NavSettings:
             raise ParameterError(f"GNSS rate {self.gnss_hz:g} Hz is not a divisor of the IMU's {self.imu_hz:g} Hz")
 
 
+#: The navigation sensors' outputs of systems/navigation-sensors.xml: the gyros' rates with their fault
+#: channels applied (rad/s), and how many satellites the receiver may track (0 in an outage).
+GYRO_OUTPUTS = ("sensors/imu/gyro-x-rad_sec", "sensors/imu/gyro-y-rad_sec", "sensors/imu/gyro-z-rad_sec")
+TRACKING_LIMIT = "sensors/gnss/tracking-limit"
+
+
+class NavStats:
+    """Running summaries of a Navigator's errors against the truth, for runs whose recorder does not keep
+    the law's logs (the coupled CH-47 and its load), and at every step rather than every record.
+
+    Attributes
+    ----------
+    max_horizontal, max_height, max_attitude : float
+        Largest horizontal (m), height (m) and attitude (rad) error.
+    last_horizontal : float
+        The horizontal error at the last step, m.
+    """
+
+    def __init__(self):
+        self.n, self._sq = 0, 0.0
+        self.max_horizontal = self.max_height = self.max_attitude = self.last_horizontal = 0.0
+
+    def add(self, out):
+        e = math.hypot(out["nav_err_n"], out["nav_err_e"])
+        self.n += 1
+        self._sq += e * e
+        self.last_horizontal = e
+        self.max_horizontal = max(self.max_horizontal, e)
+        self.max_height = max(self.max_height, abs(out["nav_err_d"]))
+        self.max_attitude = max(self.max_attitude, out["nav_err_att"])
+
+    @property
+    def rms_horizontal(self):
+        """RMS horizontal error over the steps, m (NaN before one)."""
+        return math.sqrt(self._sq / self.n) if self.n else math.nan
+
+
+def rng_clock(seed):
+    """The draw of the tight filter's initial clock error (1-sigma units), seeded."""
+    return np.random.default_rng([int(seed), 4]).normal(size=2)
+
+
 class Navigator(Law):
-    """IMU, GNSS and the loosely coupled EKF on a Simulation's truth; logs :data:`NAV_LOGS`.
+    """IMU, GNSS and the loosely or tightly coupled EKF on a Simulation's truth; logs :data:`NAV_LOGS`.
+
+    The gyros read JSBSim's rate outputs with the failure channels of
+    systems/navigation-sensors.xml applied (a gyro bias step), and the
+    receiver its tracking limit (an outage, or fewer satellites): the
+    failures act as they do in a plain JSBSim run, and from scripts, events
+    and :meth:`afcs.sim.Simulation.set_failure` alike. A loosely coupled
+    receiver computes no fix with fewer than four satellites.
 
     Parameters
     ----------
@@ -109,8 +172,8 @@ class Navigator(Law):
         The run's length, s: outages must lie inside it.
     """
 
-    measures = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi", "p_i", "q_i", "r_i",
-                "fx_cg", "fy_cg", "fz_cg")
+    measures = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi", *GYRO_OUTPUTS,
+                "fx_cg", "fy_cg", "fz_cg", TRACKING_LIMIT)
     commands = ()
     logs = NAV_LOGS
 
@@ -145,18 +208,26 @@ class Navigator(Law):
             start.q = quat_multiply(quat_from_rotvec(rng.normal(size=3) * np.array([f.tilt, f.tilt, f.heading])),
                                     start.q)
         self.imu = Imu(s.imu, s.imu_hz, seed=s.seed, lever_arm=s.lever_arm)
-        self.gnss = GnssReceiver(s.gnss, s.gnss_hz, latency=s.latency, outages=s.outages, seed=s.seed) \
-            if s.gnss else None
-        self.ekf = LooseEKF(start, s.imu, s.filter)
+        self.gnss = self.ranging = None
+        if s.gnss and s.coupling == "tight":
+            self.ranging = RangingReceiver(s.ranging, s.gnss_hz, seed=s.seed)
+            clock = self.ranging.clock + rng_clock(s.seed) * [s.ranging.clock_bias, s.ranging.clock_drift]
+            self.ekf = TightEKF(start, s.imu, s.filter, s.ranging, clock=clock)
+        else:
+            if s.gnss:
+                self.gnss = GnssReceiver(s.gnss, s.gnss_hz, latency=s.latency, outages=s.outages, seed=s.seed)
+            self.ekf = LooseEKF(start, s.imu, s.filter)
         self._k = 0
-        self.rates = np.array([m["p_i"], m["q_i"], m["r_i"]])
+        self.rates = np.array([m[k] for k in GYRO_OUTPUTS])
+        self.stats = NavStats()
         self._every = int(round(s.imu_hz / s.gnss_hz)) if s.gnss else 0
 
     def step(self, t, m):
+        s = self.s
         dt = 1.0 / self.rate_hz
         tt = t - self.t0
         ekf = self.ekf
-        w = np.array([m["p_i"], m["q_i"], m["r_i"]])
+        w = np.array([m[k] for k in GYRO_OUTPUTS])
         f = np.array([m["fx_cg"], m["fy_cg"], m["fz_cg"]])
         if self._k > 0:
             # the interval's mean rate and force, trapezoidal from its two ends
@@ -168,8 +239,16 @@ class Navigator(Law):
         self._k += 1
         truth = self.truth(m, tt)
         fixed = 0.0
-        if self.gnss is not None and (self._k - 1) % self._every == 0 and self._k > 1:
-            self.gnss.measure(tt, truth.lat, truth.lon, truth.h, truth.v)
+        due = self._every and (self._k - 1) % self._every == 0 and self._k > 1
+        limit = int(round(m[TRACKING_LIMIT]))
+        if self.gnss is not None and due:
+            # a receiver solves for position and clock: no fix from fewer than four satellites
+            self.gnss.measure(tt, truth.lat, truth.lon, truth.h, truth.v, available=limit >= 4)
+        if self.ranging is not None and due and not any(a <= tt < b for a, b in s.outages):
+            obs = self.ranging.measure(tt, truth.lat, truth.lon, truth.h, truth.v, limit=limit)
+            if obs:
+                ekf.update(obs)
+                fixed = 1.0
         if self.gnss is not None:
             for fix in self.gnss.due(tt):
                 ekf.update(fix, self.gnss.measurement_noise(truth.lat, truth.h))
@@ -184,18 +263,22 @@ class Navigator(Law):
         mm, nn = radii(truth.lat)
         sig = ekf.sigma()
         roll, pitch, yaw = st.euler
-        return {"nav_lat": st.lat, "nav_lon": st.lon, "nav_h": st.h, "nav_vn": st.v[1], "nav_ve": st.v[0],
+        out = {"nav_lat": st.lat, "nav_lon": st.lon, "nav_h": st.h, "nav_vn": st.v[1], "nav_ve": st.v[0],
                 "nav_vd": -st.v[2], "nav_phi": roll, "nav_theta": pitch, "nav_psi": yaw % (2 * math.pi),
                 "nav_err_n": e[0] * (mm + truth.h), "nav_err_e": e[1] * (nn + truth.h) * math.cos(truth.lat),
                 "nav_err_d": -e[2], "nav_err_v": float(np.linalg.norm(e[3:6])),
                 "nav_err_att": float(np.linalg.norm(e[6:9])), "nav_sig_n": sig[0] * (mm + truth.h),
                 "nav_sig_e": sig[1] * (nn + truth.h) * math.cos(truth.lat), "nav_sig_d": sig[2],
                 "nav_nees": ekf.nees(truth, self.imu.gyro_bias, self.imu.accel_bias), "nav_fix": fixed}
+        self.stats.add(out)
+        return out
 
 
-#: What a law flying on the navigation solution reads from it instead of the truth: position, velocity,
-#: attitude, body rates (the compensated gyros), and the height above ground moved by the INS's height error.
-NAV_REPLACES = ("lat", "lon", "h", "vn", "ve", "vd", "hdot", "vground", "phi", "theta", "psi", "p", "q", "r")
+#: What a law flying on the navigation solution reads from it instead of the truth: position (geodetic,
+#: and north/east of the start moved by the INS's position error), velocity, attitude, body rates (the
+#: compensated gyros), and the height above ground moved by the INS's height error.
+NAV_REPLACES = ("lat", "lon", "x", "y", "z", "h", "vn", "ve", "vd", "hdot", "vground", "phi", "theta", "psi",
+                "p", "q", "r")
 
 
 class OnNavigation(Law):
@@ -232,8 +315,16 @@ class OnNavigation(Law):
         st = self.nav.ekf.state
         v = st.v
         out = dict(m)
-        out.update(lat=st.lat, lon=st.lon, h=m["h"] + (st.h - m["h_ell"]), vn=v[1], ve=v[0], vd=-v[2],
-                   hdot=v[2], vground=math.hypot(v[0], v[1]))
+        h = m["h"] + (st.h - m["h_ell"])
+        out.update(lat=st.lat, lon=st.lon, h=h, z=-h, vn=v[1], ve=v[0], vd=-v[2], hdot=v[2],
+                   vground=math.hypot(v[0], v[1]))
+        if "x" in m or "y" in m:
+            mm, nn = radii(m["lat"])
+            if "x" in m:
+                out["x"] = m["x"] + (st.lat - m["lat"]) * (mm + m["h_ell"])
+            if "y" in m:
+                out["y"] = m["y"] + math.remainder(st.lon - m["lon"], 2 * math.pi) * (nn + m["h_ell"]) * \
+                    math.cos(m["lat"])
         roll, pitch, yaw = st.euler
         out.update(phi=roll, theta=pitch, psi=yaw % (2 * math.pi))
         out.update(p=self.nav.rates[0], q=self.nav.rates[1], r=self.nav.rates[2])

@@ -184,8 +184,10 @@ class RangingReceiver:
             self.clock = phi @ self.clock + np.linalg.cholesky(q + 1e-30 * np.eye(2)) @ self.rng.normal(size=2)
             self._t = t
 
-    def measure(self, t, lat, lon, h, v_l):
+    def measure(self, t, lat, lon, h, v_l, limit=None):
         """The observations at run time `t` of an antenna at (lat, lon, h) moving at `v_l` (ENU, m/s).
+
+        `limit` caps the satellites tracked (the highest), beside the blockages (a failure channel's).
 
         Returns
         -------
@@ -200,6 +202,8 @@ class RangingReceiver:
         # the noise is drawn for every satellite in view, so a blockage does not shift the others' draws
         noise = self.rng.normal(size=(len(sats), 2)) * [self.s.pseudorange, self.s.rate]
         keep = self.tracked(t)
+        if limit is not None:
+            keep = max(0, int(limit)) if keep is None else min(keep, max(0, int(limit)))
         out = []
         for (sat, _el, _az, rng, p), e in zip(sats, noise):
             vs = satellite_velocity(sat, gps_t)

@@ -20,6 +20,7 @@ from ..assess import Criterion, evaluate
 from ..errors import ParameterError
 from ..laws.helicopter import PIDPilot
 from ..model.slings import BREAKING_TENSION, DESIGN_LOAD, SlungLoad, suspension
+from ..nav.onboard import OnNavigation
 from ..sim import Event, Simulation
 from ..sim.coupled import CoupledSimulation
 from ..units import G0, KT
@@ -73,6 +74,11 @@ class CableFailureScenario(Scenario):
         Parameter("control", "pid", "pid, or afcs: the longitudinal AFCS on from the start, "
                   "flying the pitch axis from 25 s, the other axes PID"),
         Parameter("altitude_m", 300.0, "height of the trim", "m", 50.0, 3000.0),
+        Parameter("nav", "truth", "what the PID pilot flies on: truth, or ins (the GNSS-aided INS of afcs.nav: "
+                  "position, velocity, attitude and rates from the navigation solution)"),
+        Parameter("nav_imu", "tactical", "the INS's IMU grade: navigation, tactical or consumer"),
+        Parameter("nav_gnss", "m8", "the INS's GNSS receiver: m8 or sps"),
+        Parameter("nav_seed", 0, "seed of the IMU's and receiver's errors", "", 0, 2**31 - 1),
     )
 
     def simulate(self, params, progress=None):
@@ -83,6 +89,7 @@ class CableFailureScenario(Scenario):
             raise ParameterError(f"control {params['control']!r}: pid or afcs")
         if params["rigging"] not in ("level", "nose-down"):
             raise ParameterError(f"rigging {params['rigging']!r}: level or nose-down")
+        navigator = self._navigator(params)
         slings = suspension(params["suspension"], params["rigging"])
         speed = params["speed_kt"] * KT
         h = params["altitude_m"]
@@ -97,7 +104,7 @@ class CableFailureScenario(Scenario):
                           "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
                           "theta": tr.state["theta"], "speed": speed, "heading": tr.state["psi"],
                           "height": tr.state["h"]})
-        pair.add_law(pilot)
+        pair.add_law(pilot if navigator is None else OnNavigation(pilot, navigator))
 
         def failure(p):
             p.release("hook1")
@@ -123,11 +130,36 @@ class CableFailureScenario(Scenario):
         if params["control"] == "afcs":
             metrics.update(dash_settling(res.timeseries))
         metrics["collective_trim_cm"] = u["fcs/ch47/collective-cm"] * 100.0
+        if navigator is not None and navigator.ekf is not None:
+            st = navigator.stats
+            metrics.update({"nav.max_horizontal_error": st.max_horizontal, "nav.rms_horizontal_error": st.rms_horizontal,
+                            "nav.max_height_error": st.max_height, "nav.max_attitude_error": st.max_attitude})
         marks = [Event(FAIL_TIME, {}, label="front hook fails")]
         if params["control"] == "afcs":
             marks.insert(0, Event(AFCS_ON, {}, label="AFCS takes the pitch axis"))
         sim = _as_sim(res, self.vehicle, pair.dt, marks)
         return ScenarioResult(self.name, params, sim, metrics, evaluate(self.criteria(params), metrics))
+
+    @staticmethod
+    def _navigator(params):
+        """The Navigator the pilot flies on with ``nav=ins`` (None on the truth); its options checked."""
+        from ..nav.gnss import get_gnss
+        from ..nav.imu import get_grade
+        from ..nav.onboard import Navigator, NavSettings
+
+        given = [k for k in ("nav_imu", "nav_gnss", "nav_seed") if params[k] != dict(
+            (p.name, p.default) for p in CableFailureScenario.parameters)[k]]
+        if params["nav"] not in ("truth", "ins"):
+            raise ParameterError(f"nav {params['nav']!r}: truth or ins")
+        if params["nav"] == "truth":
+            if given:
+                raise ParameterError(f"{', '.join(given)}: options of the navigation solution (-p nav=ins)")
+            return None
+        get_grade(params["nav_imu"])
+        get_gnss(params["nav_gnss"])
+        # at the pilot's 100 Hz, four steps of the coupled run's 400 Hz
+        return Navigator(NavSettings(imu=params["nav_imu"], imu_hz=100.0, gnss=params["nav_gnss"],
+                                     seed=params["nav_seed"]), FAIL_TIME + AFTER)
 
     @staticmethod
     def assess(df, slings, broken):

@@ -21,7 +21,7 @@ from .base import Parameter, Scenario, ScenarioResult
 __all__ = ["InsFlightScenario", "fly_profile"]
 
 
-def fly_profile(nav, duration, weight_t=300.0, progress=None):
+def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
     """Fly the RECOVER profile's start with the baseline autopilot and a Navigator; the SimResult.
 
     Parameters
@@ -31,6 +31,8 @@ def fly_profile(nav, duration, weight_t=300.0, progress=None):
         s.
     weight_t : float
         All-up weight, t.
+    events : sequence of afcs.sim.Event
+        Scheduled failures, e.g. of the navigation sensors (``failures/gnss/outage``).
     """
     from ..laws.transport import ApproachPlan, Autopilot, YawDamper
     from ..model import load
@@ -50,6 +52,8 @@ def fly_profile(nav, duration, weight_t=300.0, progress=None):
     sim.add_law(Autopilot(plan, {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
                                  "flaps": START_FLAPS, "gear": 0.0}))
     sim.add_law(Navigator(nav, duration))
+    for e in events:
+        sim.add_event(e)
     return sim.run(duration, record_hz=10.0, progress=progress)
 
 
@@ -70,12 +74,14 @@ class InsFlightScenario(Scenario):
         Parameter("outage_s", 60.0, "length of the outage (0: none)", "s", 0.0, 3000.0),
         Parameter("duration", 300.0, "length of the run", "s", 60.0, 3000.0),
         Parameter("seed", 0, "seed of the IMU, receiver and initial errors", "", 0, 2**31 - 1),
+        Parameter("coupling", "loose", "integration: loose (the receiver's fixes) or tight (pseudoranges)"),
     )
 
     def simulate(self, params, progress=None):
         from ..nav.gnss import get_gnss
         from ..nav.imu import get_grade
         from ..nav.onboard import NavSettings
+        from ..sim import Event
 
         get_grade(params["imu"])
         acc = get_gnss(params["gnss"])
@@ -83,9 +89,14 @@ class InsFlightScenario(Scenario):
             raise ParameterError(f"imu_hz {params['imu_hz']:g} Hz is not a divisor of the simulation's 120 Hz")
         a, b = params["outage_start"], params["outage_start"] + params["outage_s"]
         outages = ((a, b),) if params["outage_s"] > 0.0 else ()
+        if b > params["duration"] and outages:
+            raise ParameterError(f"GNSS outage ({a:g}, {b:g}) s: outside the run (0-{params['duration']:g} s)")
+        # the outage is the failure channel's, as a script or a user's event would set it
+        events = [Event(a, {"failures/gnss/outage": 1}, "GNSS outage"), Event(b, {"failures/gnss/outage": 0})] \
+            if outages else []
         nav = NavSettings(imu=params["imu"], imu_hz=params["imu_hz"], gnss=params["gnss"], gnss_hz=params["gnss_hz"],
-                          latency=params["latency"], outages=outages, seed=params["seed"])
-        res = fly_profile(nav, params["duration"], progress=progress)
+                          latency=params["latency"], seed=params["seed"], coupling=params["coupling"])
+        res = fly_profile(nav, params["duration"], progress=progress, events=events)
         metrics = self._metrics(res.timeseries, outages, acc, params["gnss_hz"])
         return ScenarioResult(self.name, params, res, metrics, evaluate(self.criteria(params), metrics))
 

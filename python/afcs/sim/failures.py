@@ -84,7 +84,8 @@ def failure_channels(vehicle, root=None):
             tree = ET.parse(path)
         except (OSError, ET.ParseError) as exc:
             raise ModelLoadError(f"cannot read failure channels ({exc})", path) from None
-        for el in tree.getroot().iter("property"):
+        # declarations only: the system's own children, not properties read inside its functions
+        for el in tree.getroot().findall("property"):
             name = (el.text or "").strip()
             if not name.startswith("failures/"):
                 continue

@@ -312,7 +312,7 @@ VEHICLES = {
             name="QballX4",
             description="Quanser Qball-X4 quadrotor, book chapter 5",
             signals=_rotor_signals(4),
-            failure_systems=("QballX4-failures.xml",),
+            failure_systems=("QballX4-failures.xml", "navigation-sensors.xml"),
             resting_height=0.25,
             impact_margin=0.05,
             controls=tuple(Control(f"fcs/rotor[{i}]/pwm-cmd", 0.0, "propulsion/qballx4/pwm-max")
@@ -326,7 +326,7 @@ VEHICLES = {
             name="B747RECOVER",
             description="Boeing 747-100/200 of the GARTEUR RECOVER benchmark, book chapter 7",
             signals=_b747_signals(),
-            failure_systems=("B747RECOVER-failures.xml",),
+            failure_systems=("B747RECOVER-failures.xml", "navigation-sensors.xml"),
             resting_height=4.06,
             impact_margin=1.0,
             controls=(
@@ -344,6 +344,7 @@ VEHICLES = {
             name="CH47",
             description="Boeing CH-47B Chinook tandem-rotor helicopter, book chapter 6",
             signals=_ch47_signals(),
+            failure_systems=("navigation-sensors.xml",),
             resting_height=2.0,
             impact_margin=0.5,
             controls=(
@@ -372,6 +373,7 @@ VEHICLES = {
             name="Aerosonde",
             description="Aerosonde small UAV, Beard and McLain (2012) table E.2",
             signals=_aerosonde_signals(),
+            failure_systems=("navigation-sensors.xml",),
             controls=(
                 Control("fcs/elevator-cmd-norm", -1.0, 1.0, 0.0),
                 Control("fcs/aileron-cmd-norm", -1.0, 1.0, 0.0),
@@ -386,6 +388,7 @@ VEHICLES = {
             name="FA18AAW",
             description="F/A-18-class fighter with five elastic modes and wing-fold accelerometers (ch. 4)",
             signals=_fa18_signals(),
+            failure_systems=("navigation-sensors.xml",),
             controls=(
                 Control("fcs/stabilator-cmd-rad", "fcs/fa18/stabilator-min-rad", "fcs/fa18/stabilator-max-rad", 0.0),
                 Control("fcs/aileron-cmd-rad", "fcs/fa18/aileron-min-rad", "fcs/fa18/aileron-max-rad", 0.0),
