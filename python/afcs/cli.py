@@ -619,6 +619,28 @@ def _recover_comparison(table, out):
 def cmd_bench(args):
     from .bench import bench, bench_ftc, bench_nav, bench_trim
 
+    if args.pyins:
+        from .nav.compare import compare_with_pyins
+
+        try:
+            seconds = args.duration if args.duration != 30.0 else 600.0
+            res = compare_with_pyins(seconds=seconds, skip=min(60.0, 0.1 * seconds))
+        except ImportError as e:
+            print(f"afcs bench --pyins: {e}", file=sys.stderr)
+            return 2
+        if args.json:
+            print(json.dumps(_jsonable(res.to_dict()), indent=2))
+            return 0
+        print(f"{res.seconds:g} s at {res.imu_hz:g} Hz ({res.steps} IMU steps, {res.fixes} fixes, {res.grade} IMU, "
+              f"{res.receiver}, {res.motion}, outages {res.outages}); pyins {res.pyins_version} "
+              f"(numba warm-up {res.pyins_jit_s:.1f} s, in neither timing); errors from {min(60.0, 0.1 * res.seconds):g} s on")
+        print(f"{'filter':<8} {'steps/s':>9} {'wall s':>7} {'CPU s':>7} {'pos RMS m':>10} {'pos max m':>10} "
+              f"{'vel RMS m/s':>12} {'att RMS deg':>12} {'outage max m':>13}")
+        for f in (res.ours, res.pyins):
+            print(f"{f.name:<8} {f.steps_per_s:9.0f} {f.wall_s:7.2f} {f.cpu_s:7.2f} {f.pos_rms:10.3f} {f.pos_max:10.3f} "
+                  f"{f.vel_rms:12.4f} {math.degrees(f.att_rms):12.4f} {f.outage_pos_max:13.3f}")
+        print(f"speed ratio (ours / pyins, steps/s) {res.speed_ratio:.1f}; CPU ratio (pyins / ours) {res.cpu_ratio:.1f}")
+        return 0
     if args.nav:
         res = bench_nav(duration=args.duration if args.duration != 30.0 else 60.0)
         if args.json:
@@ -1140,6 +1162,9 @@ def build_parser():
     s.add_argument("--trim", action="store_true", help="trim speed and success over a grid, beside FGTrim")
     s.add_argument("--nav", action="store_true",
                    help="the navigation chain (afcs.nav): strapdown and loosely coupled EKF steps per second")
+    s.add_argument("--pyins", action="store_true",
+                   help="our loosely coupled EKF beside pyins's on the same IMU and GNSS data (pyins installed "
+                        "from its source: docs/nav.md)")
     s.add_argument("--ftc", action="store_true",
                    help="RECOVER fault-tolerant laws: law step time and runs against real time (200 s runs)")
     s.add_argument("--repeat", type=_number(1, 10000, integer=True), default=20,

@@ -7,11 +7,10 @@ import numpy as np
 import pytest
 from scipy.stats import chi2
 
-from afcs.nav.ekf import LooseEKF, LooseSettings, nav_errors
+from afcs.nav.ekf import LooseEKF, LooseSettings, nav_errors, perturbed
 from afcs.nav.frames import radii
 from afcs.nav.gnss import GnssReceiver
 from afcs.nav.imu import Imu
-from afcs.nav.rotations import quat_from_rotvec, quat_multiply
 from afcs.nav.truth import steady_parallel
 
 LAT, LON, H = math.radians(52.3), math.radians(4.8), 900.0
@@ -24,15 +23,7 @@ def _run(seed, outage=(OUTAGE,), checks=CHECKS):
     s = LooseSettings()
     rng = np.random.default_rng([seed, 9])
     t0, w_b, f_b = truth(0.0)
-    m, n = radii(LAT)
-    # the initial solution: the truth with errors drawn from the filter's initial covariance
-    start = t0.copy()
-    start.lat += rng.normal() * s.position / (m + H)
-    start.lon += rng.normal() * s.position / ((n + H) * math.cos(LAT))
-    start.h += rng.normal() * s.position
-    start.v = start.v + rng.normal(size=3) * s.velocity
-    eps = rng.normal(size=3) * np.array([s.tilt, s.tilt, s.heading])
-    start.q = quat_multiply(quat_from_rotvec(eps), start.q)
+    start = perturbed(t0, s, rng)          # the truth with errors drawn from the initial covariance
     imu = Imu("tactical", IMU_HZ, seed=seed)
     gnss = GnssReceiver("m8", 1.0, outages=outage, seed=seed)
     ekf = LooseEKF(start, "tactical", s)

@@ -31,7 +31,7 @@ from .imu import ImuGrade, get_grade
 from .rotations import dcm_from_quat, quat_from_rotvec, quat_multiply
 from .strapdown import Strapdown
 
-__all__ = ["LooseEKF", "LooseSettings", "misalignment", "nav_errors"]
+__all__ = ["LooseEKF", "LooseSettings", "misalignment", "nav_errors", "perturbed"]
 
 
 @dataclass
@@ -69,6 +69,27 @@ class LooseSettings:
             v = getattr(self, k)
             if v is not None and v < 0.0:
                 raise ParameterError(f"{k} {v!r}: must not be negative")
+
+
+def perturbed(state, settings, rng):
+    """A copy of `state` with errors drawn from `settings`' initial uncertainty (a transfer alignment's).
+
+    Parameters
+    ----------
+    state : afcs.nav.strapdown.NavState
+    settings : LooseSettings
+    rng : numpy.random.Generator
+        Draws, in this order: north, east, up position, three velocities, three attitude angles.
+    """
+    s = settings
+    m, n = radii(state.lat)
+    out = state.copy()
+    out.lat += rng.normal() * s.position / (m + state.h)
+    out.lon += rng.normal() * s.position / ((n + state.h) * math.cos(state.lat))
+    out.h += rng.normal() * s.position
+    out.v = out.v + rng.normal(size=3) * s.velocity
+    out.q = quat_multiply(quat_from_rotvec(rng.normal(size=3) * np.array([s.tilt, s.tilt, s.heading])), out.q)
+    return out
 
 
 def misalignment(r_est, r_true):
@@ -191,6 +212,14 @@ class LooseEKF:
             F[2, :] = 0.0
             F[5, :] = 0.0
         phi = np.eye(15) + F * T + 0.5 * (F @ F) * T * T
+        return phi, self._process_noise(T)
+
+    def _process_noise(self, T):
+        """``Qc T`` over `T` s (diagonal, 15 x 15): the IMU grade's white noise and the bias walks.
+
+        Q = Phi G Qc G^T Phi^T T to first order (trapezoid): the white noise enters velocity and attitude
+        in the l-frame, isotropic, so R Qc R^T = Qc.
+        """
         g = self.grade
         qc = np.zeros(15)
         qc[3:6] = g.accel.noise ** 2
@@ -199,9 +228,7 @@ class LooseEKF:
         qc[12:15] = self.s.accel_walk ** 2
         if self.ins.hold_height is not None:
             qc[5] = 0.0
-        # Q = Phi G Qc G^T Phi^T T to first order (trapezoid): the white noise enters velocity and
-        # attitude in the l-frame, isotropic, so R Qc R^T = Qc
-        return phi, np.diag(qc) * T
+        return np.diag(qc) * T
 
     def _at(self, t):
         """The INS solution stored at time `t` (linear between samples)."""
@@ -233,23 +260,30 @@ class LooseEKF:
             The innovation, 6 values.
         """
         self.propagate()
-        lat, lon, h, v = self._at(fix.t)
-        z = np.array([float(lat) - fix.lat, math.remainder(float(lon) - fix.lon, 2 * math.pi), float(h) - fix.h,
-                      *(np.asarray(v, dtype=float) - fix.v)])
+        z = self._innovation(fix)
         H = np.zeros((6, 15))
         H[:, :6] = np.eye(6)
         if self.ins.hold_height is not None:
             H, z, noise = np.delete(H, [2, 5], axis=0), np.delete(z, [2, 5]), np.delete(np.delete(noise, [2, 5], 0),
                                                                                            [2, 5], 1)
+        self._feedback(self._kalman(z, H, noise))
+        return z
+
+    def _innovation(self, fix):
+        """INS less fix at the fix's time: (lat, lon, h) in rad, rad, m, then ENU velocity in m/s."""
+        lat, lon, h, v = self._at(fix.t)
+        return np.array([float(lat) - fix.lat, math.remainder(float(lon) - fix.lon, 2 * math.pi), float(h) - fix.h,
+                         *(np.asarray(v, dtype=float) - fix.v)])
+
+    def _kalman(self, z, H, noise):
+        """The update of P by innovation `z` (``z = H x + noise``); the estimated error state. Sets :attr:`nis`."""
         S = H @ self.P @ H.T + noise
         K = np.linalg.solve(S, H @ self.P).T
-        x = K @ z
         self.nis = float(z @ np.linalg.solve(S, z))
         # Joseph form: keeps P symmetric and positive with the rounding of many updates
-        ikh = np.eye(15) - K @ H
+        ikh = np.eye(len(self.P)) - K @ H
         self.P = ikh @ self.P @ ikh.T + K @ noise @ K.T
-        self._feedback(x)
-        return z
+        return K @ z
 
     def _feedback(self, x):
         """Take the estimated errors out of the INS (closed loop) and reset the error state."""

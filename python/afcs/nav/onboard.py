@@ -21,12 +21,12 @@ import numpy as np
 from ..errors import ParameterError
 from ..laws.base import Law
 from ..validation import check_numbers
-from .ekf import LooseEKF, LooseSettings, nav_errors
+from .ekf import LooseEKF, LooseSettings, nav_errors, perturbed
 from .ranging import RangingReceiver, RangingSettings
 from .frames import earth_rate_l, radii, transport_rate_l
 from .gnss import GnssReceiver, get_gnss
 from .imu import Imu, get_grade
-from .rotations import dcm_from_euler, dcm_from_quat, quat_from_dcm, quat_from_rotvec, quat_multiply
+from .rotations import dcm_from_euler, dcm_from_quat, quat_from_dcm
 from .strapdown import NavState
 from .tight import TightEKF
 
@@ -196,17 +196,8 @@ class Navigator(Law):
         s = self.s
         self.t0 = t0
         truth = self.truth(m, 0.0)
-        start = truth.copy()
-        if s.initial_errors:
-            f = s.filter
-            rng = np.random.default_rng([int(s.seed), 3])
-            mm, nn = radii(truth.lat)
-            start.lat += rng.normal() * f.position / (mm + truth.h)
-            start.lon += rng.normal() * f.position / ((nn + truth.h) * math.cos(truth.lat))
-            start.h += rng.normal() * f.position
-            start.v = start.v + rng.normal(size=3) * f.velocity
-            start.q = quat_multiply(quat_from_rotvec(rng.normal(size=3) * np.array([f.tilt, f.tilt, f.heading])),
-                                    start.q)
+        start = perturbed(truth, s.filter, np.random.default_rng([int(s.seed), 3])) if s.initial_errors else \
+            truth.copy()
         self.imu = Imu(s.imu, s.imu_hz, seed=s.seed, lever_arm=s.lever_arm)
         self.gnss = self.ranging = None
         if s.gnss and s.coupling == "tight":

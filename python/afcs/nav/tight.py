@@ -146,12 +146,7 @@ class TightEKF(LooseEKF):
         z = pred - np.array([o.pseudorange for o in obs] + [o.rate for o in obs])
         if noise is None:
             noise = np.diag([self.r.pseudorange ** 2] * k + [self.r.rate ** 2] * k)
-        S = H @ self.P @ H.T + noise
-        K = np.linalg.solve(S, H @ self.P).T
-        x = K @ z
-        self.nis = float(z @ np.linalg.solve(S, z))
-        ikh = np.eye(17) - K @ H
-        self.P = ikh @ self.P @ ikh.T + K @ noise @ K.T
+        x = self._kalman(z, H, noise)
         self._feedback(x[:15])
         self.clock = self.clock - x[15:]
         return z

@@ -21,11 +21,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
-from .ekf import LooseEKF, LooseSettings, nav_errors
+from .ekf import LooseEKF, LooseSettings, nav_errors, perturbed
 from .frames import radii
 from .imu import Imu
 from .ranging import RangingReceiver, RangingSettings
-from .rotations import quat_from_rotvec, quat_multiply
 from .tight import TightEKF
 from .truth import steady_parallel
 
@@ -102,13 +101,7 @@ def coupling_trial(arch, seed=0, seconds=400.0, blockage=(100.0, 400.0, 3), imu=
     rng = np.random.default_rng([int(seed), 9])
     t0, w_b, f_b = truth(0.0)
     m, n = radii(lat)
-    # the initial solution: the truth with errors drawn from the filter's initial covariance
-    start = t0.copy()
-    start.lat += rng.normal() * s.position / (m + h)
-    start.lon += rng.normal() * s.position / ((n + h) * math.cos(lat))
-    start.h += rng.normal() * s.position
-    start.v = start.v + rng.normal(size=3) * s.velocity
-    start.q = quat_multiply(quat_from_rotvec(rng.normal(size=3) * [s.tilt, s.tilt, s.heading]), start.q)
+    start = perturbed(t0, s, rng)             # the initial solution: the truth with drawn errors
     sensor = Imu(imu, imu_hz, seed=seed)
     rx = RangingReceiver(rs, blockages=(blockage,), seed=seed)
     hold = h if hold_height else None

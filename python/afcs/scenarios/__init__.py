@@ -27,6 +27,7 @@ _MODULES = {
     "gust_4dof": ("Gust4DOFScenario", ("gust-4dof",)),
     "gust_ortfir": ("GustORTFIRScenario", ("gust-ortfir",)),
     "ins": ("InsFlightScenario", ("ins-flight",)),
+    "ins_coupling": ("InsCouplingScenario", ("ins-coupling",)),
 }
 
 

@@ -1,0 +1,354 @@
+"""The loosely coupled UKF (afcs.nav.ukf): its mechanisation on arrays is Strapdown's, its update on a linear
+measurement the EKF's; consistent over the EKF's seeded Monte Carlo and equal to the EKF there; and, with a
+30 deg heading uncertainty in S-turns, consistent where the EKF is not."""
+
+import math
+
+import numpy as np
+import pytest
+from scipy.stats import chi2
+
+from afcs.errors import ParameterError
+from afcs.nav.ekf import LooseEKF, LooseSettings, nav_errors, perturbed
+from afcs.nav.frames import cross, earth_rate_l, gravity_l, radii, transport_rate_l
+from afcs.nav.gnss import GnssReceiver
+from afcs.nav.imu import Imu
+from afcs.nav.rotations import dcm_from_euler, dcm_from_quat, quat_from_dcm, quat_from_rotvec, quat_multiply
+from afcs.nav.strapdown import NavState, Strapdown
+from afcs.nav.truth import steady_parallel
+from afcs.nav.ukf import LooseUKF, mechanise
+
+LAT, LON, H = math.radians(52.3), math.radians(4.8), 900.0
+# 10 runs, not the EKF test's 20: the UKF costs 2.7 times the EKF (both run on each seed here)
+RUNS, IMU_HZ, SECONDS = 10, 20.0, 240.0
+OUTAGE, CHECKS = (150.0, 210.0), (60.0, 120.0, 150.0, 210.0, 240.0)
+# the large heading error: S-turns, a 30 deg (1 sigma) initial heading uncertainty
+TURN_RUNS, TURN_SECONDS, TURN_HEADING = 10, 60.0, math.radians(30.0)
+TURN_CHECKS = (5.0, 10.0, 20.0, 30.0, 60.0)
+
+
+class _Steady:
+    """steady_parallel's flight east at 100 m/s: closed-form truth, constant rates."""
+
+    def __init__(self):
+        self.truth = steady_parallel(LAT, LON, H, 100.0)
+        self.state, self.w_b, self.f_b = self.truth(0.0)
+
+    def rates(self):
+        return self.w_b, self.f_b
+
+    def step(self, w_b, f_b, dt, t):
+        self.state = self.truth(t)[0]
+        return self.state
+
+
+class _STurns:
+    """Level S-turns at 100 m/s: 5 s straight east, then 3 deg/s right, reversing every 30 s (0.53 g).
+
+    Exact: each interval's body rate and specific force are designed from the truth's state at its start
+    (the turn, the l-frame's rotation, Coriolis and gravity, a 5 s hold of the height), held over the
+    interval, and the truth is the mechanisation of those error-free increments; the tactical IMU has no
+    scale-factor or axis errors, so its increments are these plus its bias and noise. The body yaws with
+    the velocity and stays level (it skids: the filter does not care).
+    """
+
+    RATE = math.radians(3.0)
+
+    def __init__(self):
+        q = quat_from_dcm(dcm_from_euler(0.0, 0.0, math.pi / 2))
+        self.ins = Strapdown(NavState(LAT, LON, H, np.array([100.0, 0.0, 0.0]), q))
+
+    @property
+    def state(self):
+        return self.ins.state
+
+    def rates(self):
+        s = self.ins.state
+        r = 0.0 if s.t < 5.0 else self.RATE * (1.0 if int(s.t // 30.0) % 2 == 0 else -1.0)
+        w_ie, w_el = earth_rate_l(s.lat), transport_rate_l(s.lat, s.h, s.v)
+        # heading rate r (clockwise from above): the velocity turns about -up
+        a = -r * cross(np.array([0.0, 0.0, 1.0]), s.v)
+        a[2] = -s.v[2] / 5.0
+        f_l = a - gravity_l(s.lat, s.h) + cross(2.0 * w_ie + w_el, s.v)
+        r_bl = dcm_from_quat(s.q)
+        return r_bl.T @ (w_ie + w_el + np.array([0.0, 0.0, -r])), r_bl.T @ f_l
+
+    def step(self, w_b, f_b, dt, t):
+        return self.ins.step(w_b * dt, f_b * dt, dt)
+
+
+def _errors(f, truth, imu):
+    """nav_errors, the attitude as the rotation vector of ``R~ R^T`` (misalignment()'s skew part is its sine
+    for large angles); the two agree to third order."""
+    e = nav_errors(f.state, truth, f.gyro_bias, f.accel_bias, imu.gyro_bias, imu.accel_bias)
+    q = quat_multiply(f.state.q, truth.q * np.array([1.0, -1.0, -1.0, -1.0]))
+    q = q if q[0] >= 0.0 else -q
+    s = np.linalg.norm(q[1:])
+    e[6:9] = 2.0 * math.atan2(s, q[0]) / s * q[1:] if s > 1e-12 else 2.0 * q[1:]
+    return e
+
+
+def _run(seed, reference, settings=None, seconds=SECONDS, checks=CHECKS, outage=(OUTAGE,),
+         classes=(LooseEKF, LooseUKF), latency=0.0, hold_height=None):
+    """The filters of `classes` on the same IMU samples and fixes; per filter ``{t: (error, P)}`` and the NIS."""
+    s = settings or LooseSettings()
+    rng = np.random.default_rng([seed, 9])
+    start = perturbed(reference.state, s, rng)          # the truth with errors drawn from the initial covariance
+    if hold_height is not None:
+        start.h = hold_height
+    imu = Imu("tactical", IMU_HZ, seed=seed)
+    gnss = GnssReceiver("m8", 1.0, latency=latency, outages=outage, seed=seed)
+    filters = [c(start, "tactical", s, hold_height=hold_height) for c in classes]
+    dt = 1.0 / IMU_HZ
+    out, nis = [{} for _ in filters], [[] for _ in filters]
+    for k in range(int(round(seconds * IMU_HZ))):
+        t = (k + 1) * dt
+        w_b, f_b = reference.rates()
+        inc = imu.sample(w_b, f_b)
+        tr = reference.step(w_b, f_b, dt, t)
+        for f in filters:
+            f.predict(*inc, dt)
+        if (k + 1) % int(IMU_HZ) == 0:
+            gnss.measure(t, tr.lat, tr.lon, tr.h, tr.v)
+        for fix in gnss.due(t):
+            noise = gnss.measurement_noise(tr.lat, tr.h)
+            for f, ni in zip(filters, nis):
+                f.update(fix, noise)
+                ni.append(f.nis)
+        for c in checks:
+            if abs(t - c) < dt / 2:
+                for f, o in zip(filters, out):
+                    o[c] = (_errors(f, tr, imu), f.P.copy())
+    return out, nis, filters
+
+
+@pytest.fixture(scope="module")
+def monte_carlo():
+    """The EKF test's seeded runs, both filters on each: steady flight, 240 s, a 60 s outage from 150 s."""
+    return [_run(seed, _Steady())[:2] for seed in range(RUNS)]
+
+
+@pytest.fixture(scope="module")
+def turns():
+    """A 30 deg heading uncertainty (the drawn errors up to 56 deg) in S-turns, both filters on each seed."""
+    s = LooseSettings(heading=TURN_HEADING)
+    return [_run(seed, _STurns(), s, TURN_SECONDS, TURN_CHECKS, ())[:2] for seed in range(TURN_RUNS)]
+
+
+def _mean_nees(runs, i, t, states=slice(0, 15)):
+    return float(np.mean([e[states] @ np.linalg.solve(P[states, states], e[states])
+                          for e, P in (r[0][i][t] for r in runs)]))
+
+
+def _horizontal_rms(runs, i, t):
+    m, n = radii(LAT)
+    return math.sqrt(np.mean([(e[0] * (m + H)) ** 2 + (e[1] * (n + H) * math.cos(LAT)) ** 2
+                              for e, _ in (r[0][i][t] for r in runs)]))
+
+
+def _scaled(P):
+    """P as correlations (its diagonal's square roots taken out): comparable across the states' units."""
+    d = np.sqrt(np.diag(P))
+    return P / np.outer(d, d)
+
+
+# -- the parts
+
+
+@pytest.mark.parametrize("hold_height", [None, 905.0])
+def test_the_array_mechanisation_is_strapdown_step(hold_height):
+    """mechanise() on k solutions gives what Strapdown.step gives each, to rounding: random positions,
+    velocities to 300 m/s, any attitude, rotations to 0.3 rad a step, 40 steps with coning and sculling."""
+    rng = np.random.default_rng(3)
+    k = 7
+    starts = [NavState(LAT + 0.3 * rng.normal(), LON + rng.normal(), H + 500.0 * rng.normal(),
+                       100.0 * rng.normal(size=3), quat_from_dcm(dcm_from_euler(*rng.uniform(-3.0, 3.0, 3))))
+              for _ in range(k)]
+    ref = [Strapdown(s.copy(), hold_height=hold_height) for s in starts]
+    lat, lon, h = (np.array([getattr(s, a) for s in starts]) for a in ("lat", "lon", "h"))
+    v, q = np.array([s.v for s in starts]).T, np.array([s.q for s in starts]).T
+    prev = None
+    for _ in range(40):
+        th = rng.normal(size=(3, k)) * 0.1
+        dv = rng.normal(size=(3, k)) + np.array([0.0, 0.0, -0.49])[:, None]
+        for j, sd in enumerate(ref):
+            sd.step(th[:, j], dv[:, j], 0.05)
+        lat, lon, h, v, q = mechanise(lat, lon, h, v, q, th, dv, 0.05, prev, hold_height)
+        prev = (th, dv)
+    for j, sd in enumerate(ref):
+        st = sd.state
+        assert abs(lat[j] - st.lat) < 1e-14 and abs(lon[j] - st.lon) < 1e-14
+        assert abs(h[j] - st.h) < 1e-9 and np.abs(v[:, j] - st.v).max() < 1e-11
+        assert np.abs(q[:, j] - st.q).max() < 1e-14
+
+
+def _pair(hold_height=None, seconds=12.3):
+    """An EKF and a UKF at the same solution and covariance, correlated by a few aided seconds of flight."""
+    ref = _Steady()
+    s = LooseSettings()
+    start = ref.state.copy()
+    start.q = quat_multiply(quat_from_rotvec([0.002, -0.003, 0.03]), start.q)
+    if hold_height is not None:
+        start.h = hold_height
+    ekf = LooseEKF(start, "tactical", s, hold_height=hold_height)
+    imu = Imu("tactical", IMU_HZ, seed=5)
+    gnss = GnssReceiver("m8", 1.0, seed=5)
+    dt = 1.0 / IMU_HZ
+    for k in range(int(round(seconds * IMU_HZ))):
+        t = (k + 1) * dt
+        ekf.predict(*imu.sample(ref.w_b, ref.f_b), dt)
+        tr = ref.step(ref.w_b, ref.f_b, dt, t)
+        if (k + 1) % int(IMU_HZ) == 0:
+            gnss.measure(t, tr.lat, tr.lon, tr.h, tr.v)
+            for fix in gnss.due(t):
+                ekf.update(fix, gnss.measurement_noise(tr.lat, tr.h))
+    ekf.propagate()
+    ukf = LooseUKF(ekf.state, "tactical", s, hold_height=hold_height)
+    ukf.ins.state, ukf.ins._prev = ekf.state.copy(), ekf.ins._prev
+    ukf.P, ukf.gyro_bias, ukf.accel_bias = ekf.P.copy(), ekf.gyro_bias.copy(), ekf.accel_bias.copy()
+    ukf._history = type(ekf._history)(ekf._history)
+    tr = ref.step(None, None, 0.0, ekf.state.t)
+    return ekf, ukf, imu, gnss, tr, ref
+
+
+@pytest.mark.parametrize("hold_height", [None, 905.0])
+def test_on_a_linear_measurement_the_unscented_update_is_the_linear_one(hold_height):
+    """Position and velocity are linear in the error state, where the unscented transform is exact: from the
+    same solution and covariance the UKF's update gives the EKF's innovation, NIS, covariance and corrected
+    solution, to rounding. The fix is 0.4 s old (its innovation from the stored history)."""
+    ekf, ukf, _, gnss, tr, ref = _pair(hold_height)
+    fix_t = tr.t - 0.4
+    t0 = ref.truth(fix_t)[0]
+    gnss.measure(fix_t, t0.lat, t0.lon, t0.h, t0.v)
+    fix = gnss.due(tr.t + 10.0)[-1]
+    noise = gnss.measurement_noise(tr.lat, tr.h)
+    ze, zu = ekf.update(fix, noise), ukf.update(fix, noise)
+    assert np.array_equal(ze, zu)
+    assert ukf.nis == pytest.approx(ekf.nis, rel=1e-9)
+    assert np.abs(_scaled(ukf.P) - _scaled(ekf.P)).max() < 1e-8
+    assert np.allclose(np.sqrt(np.diag(ukf.P)), np.sqrt(np.diag(ekf.P)), rtol=1e-8, atol=0.0)
+    a, b = ekf.state, ukf.state
+    assert abs(a.lat - b.lat) < 1e-14 and abs(a.lon - b.lon) < 1e-14 and abs(a.h - b.h) < 1e-8
+    assert np.abs(a.v - b.v).max() < 1e-10 and np.abs(a.q - b.q).max() < 1e-12
+    assert np.abs(ekf.accel_bias - ukf.accel_bias).max() < 1e-10
+    assert np.abs(ekf.gyro_bias - ukf.gyro_bias).max() < 1e-14
+
+
+@pytest.mark.parametrize("hold_height", [None, 905.0])
+def test_at_small_errors_the_sigma_points_propagate_as_the_linear_model(hold_height):
+    """From the same covariance (aided, 2 deg heading), 10 s of the nonlinear propagation of the sigma points
+    and of the EKF's ``Phi = I + F T + (F T)^2 / 2`` agree: each standard deviation within 0.1 % (measured:
+    5e-7 at most), each correlation within 1e-3 (measured: 1.1e-4, heading with east velocity). A sign or
+    frame slip in the sigma points' errors would show at order one. With a held height, the height and
+    vertical velocity's variances stay where they were, and their errors enter the rest, as the EKF's."""
+    ekf, ukf, imu, _, _, ref = _pair(hold_height)
+    p0 = ekf.P.copy()
+    dt = 1.0 / IMU_HZ
+    for _ in range(int(10.0 * IMU_HZ)):
+        inc = imu.sample(ref.w_b, ref.f_b)
+        ekf.predict(*inc, dt)
+        ukf.predict(*inc, dt)
+    assert np.allclose(ukf.sigma(), ekf.sigma(), rtol=1e-3, atol=0.0)
+    assert np.abs(_scaled(ukf.P) - _scaled(ekf.P)).max() < 1e-3
+    assert ukf.sigma()[3] > 1.5 * math.sqrt(p0[3, 3])               # the covariance did grow
+    if hold_height is not None:
+        assert ukf.P[2, 2] == pytest.approx(p0[2, 2], rel=1e-12) and ukf.P[5, 5] == pytest.approx(p0[5, 5], rel=1e-12)
+        assert ukf.state.h == hold_height
+
+
+def test_bad_parameters_are_refused():
+    """alpha in (0, 1], beta >= 0, kappa > -15, finite real numbers; the fix's covariance 6 x 6; and the
+    EKF's own checks (covariance rate, IMU)."""
+    state = _Steady().state
+    for kw in ({"alpha": 0.0}, {"alpha": -0.5}, {"alpha": 1.5}, {"alpha": math.nan}, {"alpha": math.inf},
+               {"alpha": "0.5"}, {"alpha": True}, {"beta": -1.0}, {"beta": math.nan}, {"kappa": -15.0},
+               {"kappa": -20.0}, {"kappa": math.inf}, {"covariance_hz": 0.0}):
+        with pytest.raises(ParameterError):
+            LooseUKF(state, "tactical", **kw)
+    with pytest.raises(ParameterError):
+        LooseUKF(state, 3.0)
+    ukf = LooseUKF(state, "tactical", alpha=1.0, beta=0.0, kappa=-14.0)  # the ends of the ranges
+    assert ukf.wm.sum() == pytest.approx(1.0)
+    with pytest.raises(ParameterError):
+        ukf.predict(np.zeros(3), np.zeros(3), 0.0)
+    assert not ukf._steps                                               # a refused interval is not kept
+    tr = _Steady().state
+    fix = type("Fix", (), {"t": 0.0, "lat": tr.lat, "lon": tr.lon, "h": tr.h, "v": tr.v})()
+    with pytest.raises(ParameterError):
+        ukf.update(fix, np.eye(3))
+
+
+# -- the Monte Carlo of the EKF's test
+
+
+def test_nees_and_nis_lie_inside_their_chi_square_bounds(monte_carlo):
+    """The UKF's covariance is the spread of its errors: the mean NEES over the runs, at each check time
+    (aided, at the end of a 60 s outage, and after it), inside the 99 % chi-square interval of 15 x RUNS
+    degrees of freedom; the NIS likewise for 6."""
+    lo, hi = chi2.ppf([0.005, 0.995], 15 * RUNS) / RUNS
+    for t in CHECKS:
+        assert lo < _mean_nees(monte_carlo, 1, t) < hi, (t, _mean_nees(monte_carlo, 1, t), lo, hi)
+    nis = np.concatenate([run[1][1] for run in monte_carlo])
+    lo6, hi6 = chi2.ppf([0.005, 0.995], 6 * len(nis)) / len(nis)
+    assert lo6 < np.mean(nis) < hi6, (np.mean(nis), lo6, hi6)
+
+
+def test_on_the_same_seeds_the_ukf_and_the_ekf_agree(monte_carlo):
+    """At these errors (2 deg heading, metres, a tactical IMU) the mechanisation is linear over a 0.1 s
+    covariance step, and the two filters are one: aided, both horizontal RMS below the 2.1 m (1 sigma)
+    fixes' scatter; at every check time, aided or at the end of the outage, the UKF's horizontal RMS and
+    mean horizontal sigma within 1 % of the EKF's (measured: 1.2e-4 and 3e-7 at most, at the outage's
+    end) and its mean NEES within 2 % (measured 0.6 %). 1 %, not more: a sigma-point propagation off by
+    a percent is a fault here, not a difference between the filters."""
+    m, n = radii(LAT)
+    for t in (120.0, 240.0):
+        assert _horizontal_rms(monte_carlo, 0, t) < 2.1 and _horizontal_rms(monte_carlo, 1, t) < 2.1
+    for t in CHECKS:
+        assert _horizontal_rms(monte_carlo, 1, t) == pytest.approx(_horizontal_rms(monte_carlo, 0, t), rel=0.01)
+        sig = [np.mean([math.sqrt(P[0, 0] * (m + H) ** 2 + P[1, 1] * ((n + H) * math.cos(LAT)) ** 2)
+                        for _, P in (r[0][i][t] for r in monte_carlo)]) for i in (0, 1)]
+        assert sig[1] == pytest.approx(sig[0], rel=0.01)
+        assert _mean_nees(monte_carlo, 1, t) == pytest.approx(_mean_nees(monte_carlo, 0, t), rel=0.02)
+
+
+# -- a large heading error in turns
+
+
+def test_with_a_large_heading_error_in_turns_the_ukf_stays_consistent_and_the_ekf_does_not(turns):
+    """30 deg of initial heading uncertainty, unobservable for the first 5 s of straight flight; then 3 deg/s
+    S-turns, in which the INS's velocity error grows as ``(exp(E) - I)`` of the velocity change, of which
+    the EKF's ``-f x eps`` is the first-order part: at 30 deg it points 15 deg off, and the ``1 - cos``
+    part along the change (13 % of it) is missing. Both find the heading within 5 s of turning.
+    Measured (10 seeds; t = 10, 20, 30, 60 s):
+
+    - mean NEES, EKF 970 / 600 / 370 / 220: its update takes a correction of tens of degrees as exact
+      and leaves tilt (35-40 arcmin RMS for 20 s), velocity and bias errors of many sigma behind it
+      (at 60 s accelerometer biases 2.8 mg and gyro drifts 5.3 deg/h off, from 1.7 and 1.8 at the
+      start); UKF 30 / 25 / 21 / 18, inside its 99 % interval (11-20) by 60 s, tilt 6 / 5 / 4 / 1.2
+      arcmin, biases 0.32 mg and 1.7 deg/h off at 60 s;
+    - heading RMS, EKF 0.21 / 0.85 / 0.38 / 0.02 deg, UKF 0.22 / 0.14 / 0.13 / 0.02 deg;
+    - horizontal RMS, EKF 1.01 / 0.64 / 0.49 / 0.62 m, UKF 1.02 / 0.80 / 0.63 / 0.68 m: the UKF is no
+      better there (up to 30 % worse for 30 s: its mean through a 30 deg-wide heading distribution is
+      right for the ensemble, not for each seed), so that is not asserted beyond both being bounded.
+
+    Asserted with room for the seeds: the EKF's mean NEES above its 99 % interval at every check from
+    10 s; the UKF's at most a fifth of the EKF's there, and inside the interval at 60 s; the UKF's tilt
+    RMS at most half the EKF's from 10 s, its heading RMS at 20 and 30 s at most half, its
+    accelerometer-bias error at 60 s at most half; both horizontal RMS below the fixes' 2.1 m, the
+    UKF's at most 1.5 times the EKF's."""
+    lo, hi = chi2.ppf([0.005, 0.995], 15 * TURN_RUNS) / TURN_RUNS
+
+    def rms(i, t, states):
+        return math.sqrt(np.mean([np.sum(e[states] ** 2) for e, _ in (r[0][i][t] for r in turns)]))
+
+    for t in (10.0, 20.0, 30.0, 60.0):
+        ekf, ukf = _mean_nees(turns, 0, t), _mean_nees(turns, 1, t)
+        assert ekf > hi, (t, ekf)
+        assert ukf < ekf / 5.0, (t, ukf, ekf)
+        assert rms(1, t, slice(6, 8)) < 0.5 * rms(0, t, slice(6, 8)), t
+        ekf, ukf = _horizontal_rms(turns, 0, t), _horizontal_rms(turns, 1, t)
+        assert ekf < 2.1 and ukf < 2.1 and ukf < 1.5 * ekf, (t, ekf, ukf)
+    assert lo < _mean_nees(turns, 1, 60.0) < hi
+    for t in (20.0, 30.0):
+        assert rms(1, t, slice(8, 9)) < 0.5 * rms(0, t, slice(8, 9)), t
+    assert rms(1, 60.0, slice(12, 15)) < 0.5 * rms(0, 60.0, slice(12, 15))
