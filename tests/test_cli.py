@@ -87,6 +87,12 @@ def test_bench_nav_json():
         # the chain is the strapdown plus the IMU model and the filter: it cannot be the faster
         assert r["chain_steps_per_s"] < r["mechanisation_steps_per_s"]
         assert r["real_time_factor"] == pytest.approx(r["chain_steps_per_s"] / r["imu_hz"])
+    loop = json.loads(p.stdout)["in_loop"]
+    assert [r["imu_hz"] for r in loop] == [40.0, 120.0]
+    for r in loop:
+        # the run with the Navigator did what the run without did, and more
+        assert r["cpu_with_s"] > r["cpu_without_s"] > 0 and r["share"] == pytest.approx(
+            (r["cpu_with_s"] - r["cpu_without_s"]) / r["cpu_without_s"])
 
 
 def test_check_trim_linearize_json(capsys):

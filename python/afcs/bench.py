@@ -247,21 +247,30 @@ class NavBenchResult:
         (the strapdown alone), ``chain_steps_per_s`` (IMU model, INS and EKF
         with its covariance at 10 Hz and 1 Hz fixes), ``chain_us_per_step``,
         and ``real_time_factor`` (simulated over wall seconds of the chain).
+    in_loop : list of dict
+        The chain in a closed-loop run (the B747RECOVER's profile on its autopilot, JSBSim at 120 Hz,
+        the Navigator logging at 10 Hz), per IMU rate: ``imu_hz``, ``simulated_s``, CPU seconds of the
+        run without and with the Navigator (``cpu_without_s``, ``cpu_with_s``), and ``share``, the
+        Navigator's added CPU time over the run's without it.
     """
 
     rows: list
+    in_loop: list = ()
 
     def to_dict(self):
-        return {"rows": self.rows}
+        return {"rows": self.rows, "in_loop": list(self.in_loop)}
 
 
-def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0):
-    """Time the strapdown alone and the whole loosely coupled chain on an exact steady flight.
+def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.0)):
+    """Time the strapdown alone and the whole loosely coupled chain on an exact steady flight, and the
+    chain's share of a closed-loop run.
 
     Parameters
     ----------
     rates : sequence of float
         IMU rates, Hz.
+    loop_rates : sequence of float
+        IMU rates of the closed-loop measurement, Hz (divisors of JSBSim's 120 Hz).
     duration : float
         Simulated seconds at each rate.
     """
@@ -301,4 +310,18 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0):
         rows.append({"imu_hz": hz, "steps": n, "mechanisation_steps_per_s": n / mech,
                      "chain_steps_per_s": n / chain, "chain_us_per_step": chain / n * 1e6,
                      "real_time_factor": duration / chain})
-    return NavBenchResult(rows)
+    from .nav.onboard import NavSettings
+    from .scenarios.ins import fly_profile
+
+    in_loop = []
+    seconds = min(duration, 120.0)
+    fly_profile(None, 1.0)                                          # imports and the model's compilation
+    for hz in loop_rates:
+        cpu = []
+        for nav in (None, NavSettings(imu_hz=hz)):
+            t = time.process_time()
+            fly_profile(nav, seconds)
+            cpu.append(time.process_time() - t)
+        in_loop.append({"imu_hz": hz, "simulated_s": seconds, "cpu_without_s": cpu[0], "cpu_with_s": cpu[1],
+                        "share": (cpu[1] - cpu[0]) / cpu[0]})
+    return NavBenchResult(rows, in_loop)

@@ -71,6 +71,10 @@ class NavSettings:
         receiver, `gnss` only switches aiding on).
     ranging : RangingSettings
         The ranging receiver of tight coupling.
+    log_hz : float or None
+        Rate of the logs' errors against the truth, bounds and NEES, Hz (every ``round(imu_hz / log_hz)``
+        IMU steps; None: every step). They are diagnostics, not navigation: at the recorder's rate they
+        cost a fraction of every step. A fix between two logs is marked at the next.
     """
 
     imu: object = "tactical"
@@ -85,11 +89,14 @@ class NavSettings:
     filter: LooseSettings = field(default_factory=LooseSettings)
     coupling: str = "loose"
     ranging: RangingSettings = field(default_factory=RangingSettings)
+    log_hz: float | None = 10.0
 
     def __post_init__(self):
         check_numbers(self)
         if self.coupling not in ("loose", "tight"):
             raise ParameterError(f"coupling {self.coupling!r}: 'loose' or 'tight'")
+        if self.log_hz is not None and not self.log_hz > 0.0:
+            raise ParameterError(f"log rate {self.log_hz!r} Hz: positive, or None for every step")
         if self.coupling == "tight" and self.latency != 0.0:
             raise ParameterError("tight coupling takes its measurements without latency (latency 0)")
         # the names and rates checked here, where they are given, not at the run's first step
@@ -212,6 +219,8 @@ class Navigator(Law):
         self.rates = np.array([m[k] for k in GYRO_OUTPUTS])
         self.stats = NavStats()
         self._every = int(round(s.imu_hz / s.gnss_hz)) if s.gnss else 0
+        self._log_every = 1 if s.log_hz is None else max(1, int(round(s.imu_hz / s.log_hz)))
+        self._out, self._fixed = None, 0.0
 
     def step(self, t, m):
         s = self.s
@@ -228,9 +237,10 @@ class Navigator(Law):
             ekf.predict(dth, dv, dt)
         self._prev = (w, f)
         self._k += 1
-        truth = self.truth(m, tt)
         fixed = 0.0
         due = self._every and (self._k - 1) % self._every == 0 and self._k > 1
+        log = (self._k - 1) % self._log_every == 0 or self._out is None
+        truth = self.truth(m, tt) if (due or log or self.gnss is not None and self.gnss._pending) else None
         limit = int(round(m[TRACKING_LIMIT]))
         if self.gnss is not None and due:
             # a receiver solves for position and clock: no fix from fewer than four satellites
@@ -240,7 +250,7 @@ class Navigator(Law):
             if obs:
                 ekf.update(obs)
                 fixed = 1.0
-        if self.gnss is not None:
+        if self.gnss is not None and self.gnss._pending:
             for fix in self.gnss.due(tt):
                 ekf.update(fix, self.gnss.measurement_noise(truth.lat, truth.h))
                 fixed = 1.0
@@ -250,6 +260,10 @@ class Navigator(Law):
             # less the estimated bias and the rotation of the l-frame (Earth and transport rates)
             w_il = earth_rate_l(st.lat) + transport_rate_l(st.lat, st.h, st.v)
             self.rates = self._last_dtheta / dt - ekf.gyro_bias - dcm_from_quat(st.q).T @ w_il
+        self._fixed = max(self._fixed, fixed)
+        if not log:
+            return self._out
+        fixed, self._fixed = self._fixed, 0.0
         e = nav_errors(st, truth, ekf.gyro_bias, ekf.accel_bias, self.imu.gyro_bias, self.imu.accel_bias)
         mm, nn = radii(truth.lat)
         sig = ekf.sigma()
@@ -262,6 +276,7 @@ class Navigator(Law):
                 "nav_sig_e": sig[1] * (nn + truth.h) * math.cos(truth.lat), "nav_sig_d": sig[2],
                 "nav_nees": ekf.nees(truth, self.imu.gyro_bias, self.imu.accel_bias), "nav_fix": fixed}
         self.stats.add(out)
+        self._out = out
         return out
 
 

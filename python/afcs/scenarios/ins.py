@@ -26,7 +26,8 @@ def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
 
     Parameters
     ----------
-    nav : afcs.nav.onboard.NavSettings
+    nav : afcs.nav.onboard.NavSettings or None
+        The navigation chain; None flies without one (the closed loop it is measured against).
     duration : float
         s.
     weight_t : float
@@ -51,7 +52,8 @@ def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
     sim.add_law(YawDamper())
     sim.add_law(Autopilot(plan, {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
                                  "flaps": START_FLAPS, "gear": 0.0}))
-    sim.add_law(Navigator(nav, duration))
+    if nav is not None:
+        sim.add_law(Navigator(nav, duration))
     for e in events:
         sim.add_event(e)
     return sim.run(duration, record_hz=10.0, progress=progress)
