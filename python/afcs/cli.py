@@ -545,6 +545,10 @@ def cmd_campaign(args):
         figures.update(_recover_comparison(res.table, out))
     if camp.name == "recover-montecarlo" and not res.table.empty:
         figures.update(_montecarlo_report(res.table, out, quiet=args.json))
+    if camp.name == "ins-montecarlo" and not res.table.empty:
+        figures.update(_consistency_report(res.table, out, quiet=args.json))
+    if camp.name == "recover-navigation" and not res.table.empty:
+        figures.update(_navigation_report(res.table, out, quiet=args.json))
     summary = dict(res.to_dict(), out=str(out), figures=figures)
     if args.json:
         print(json.dumps(_jsonable(summary), indent=2))
@@ -579,6 +583,46 @@ def _montecarlo_report(table, out, quiet=False):
     if not quiet:
         print(text)
     return figures
+
+
+def _consistency_report(table, out, quiet=False):
+    """consistency.md and consistency.json: per coupling, the mean NEES and NIS against chi-square intervals."""
+    import pandas as pd
+
+    from .assess.navigation import consistency_markdown, consistency_table
+
+    parts, texts = [], []
+    for coupling, d in table.groupby(table.get("param.coupling", pd.Series("loose", index=table.index)), sort=False):
+        # the NEES is over the 15 navigation states in both; a tight update's NIS has 2 per satellite
+        # tracked, which the runs do not log, so only the loose filter's NIS is judged
+        c = consistency_table(d, dof=15, measurement_dof=None if coupling == "tight" else 6)
+        parts.append(c.assign(coupling=coupling))
+        texts.append(f"{coupling} coupling:\n\n" + consistency_markdown(c))
+    text = "\n\n".join(texts)
+    (out / "consistency.md").write_text(text + "\n")
+    pd.concat(parts, ignore_index=True).to_json(out / "consistency.json", orient="records", indent=1)
+    if not quiet:
+        print(text)
+    return {"consistency": str(out / "consistency.md")}
+
+
+def _navigation_report(table, out, quiet=False):
+    """dispersion.md and dispersion.json (truth against the INS grades, paired by draw) and the figure."""
+    import matplotlib.pyplot as plt
+
+    from .assess.navigation import dispersion_markdown, dispersion_table, navigation_labels
+    from .plots.montecarlo import threshold_plot
+
+    disp = dispersion_table(table)
+    text = dispersion_markdown(disp)
+    (out / "dispersion.md").write_text(text + "\n")
+    disp.to_json(out / "dispersion.json", orient="records", indent=1)
+    fig = threshold_plot(table.assign(navigation=navigation_labels(table)), by="navigation")
+    fig.savefig(out / "threshold-dispersion.png", dpi=100)
+    plt.close(fig)
+    if not quiet:
+        print(text)
+    return {"dispersion": str(out / "dispersion.md"), "threshold-dispersion": str(out / "threshold-dispersion.png")}
 
 
 def _recover_comparison(table, out):

@@ -1,5 +1,5 @@
-"""RECOVER flown on the GNSS-aided INS (issue 21 part 5, -p nav=ins): the baseline autopilot reads
-position, velocity, attitude and rates from the navigation solution."""
+"""RECOVER flown on the GNSS-aided INS (issue 21 part 5, -p nav=ins): the baseline autopilot and the pilot
+model read position, velocity, attitude and rates from the navigation solution."""
 
 import math
 
@@ -86,10 +86,60 @@ def test_on_an_uncalibrated_consumer_imu_the_attitude_error_shows_in_the_real_ba
     assert r.metrics["normal.max_bank"] > math.radians(3.0)
 
 
+@pytest.mark.long
+def test_the_pilot_model_flies_on_a_tactical_ins_as_on_the_truth():
+    """The crossover-model pilot's displays on the navigation solution: every verdict the truth run's (on
+    recover-nominal it banks 11 deg on the final either way, against the 10 deg criterion), the threshold
+    within 15 m, and the solution within metres of the truth there."""
+    sc = get_scenario("recover-nominal")
+    p = {x.name: x.default for x in sc.parameters}
+    p.update(pilot="model")
+    truth = sc.simulate(p)
+    p.update(nav="ins")
+    ins = sc.simulate(p)
+    assert [v.passed for v in ins.verdicts] == [v.passed for v in truth.verdicts]
+    assert abs(ins.metrics["final.threshold_cross"]) < 15.0
+    assert ins.metrics["nav.threshold_horizontal_error"] < 5.0
+    assert ins.metrics["final.threshold_cross"] != truth.metrics["final.threshold_cross"]   # it flew on the INS
+
+
+def test_the_fault_tolerant_laws_fly_the_ins_in_place_of_their_inertial_sensors():
+    """With nav=ins the fault-tolerant laws' suite loses the gyros, accelerometers, attitude and position
+    groups (the INS replaces them: the compensated gyros and accelerometers, the solution), keeps the air
+    data, surfaces and engines with their errors, and passes the Navigator's truth inputs through exactly."""
+    from afcs.scenarios.recover import RecoverScenario
+    from afcs.scenarios.recover_ftc import b747_sensors
+
+    class _Law(_Probe):
+        measures = ("phi", "p", "fx_cg", "lat", "vcas", "alpha", "hdot")
+
+    suite = b747_sensors(seed=3)
+    p = {"nav_imu": "tactical", "nav_gnss": "m8", "nav_seed": 3, "duration": 100.0}
+    flown, ins_suite = RecoverScenario._on_navigation(_Law(), p, suite)
+    names = {g.name: g for g in ins_suite.groups}
+    assert not {"gyros", "accelerometers", "attitude", "position"} & set(names)
+    assert {"airdata", "surfaces", "engines"} <= set(names) and ins_suite.seed == suite.seed
+    nav = names["navigation"]
+    assert nav.passthrough and {"sensors/imu/gyro-x-rad_sec", "fx_cg", "lat", "phi", "p"} <= set(nav.specs)
+    assert "vcas" not in nav.specs                                    # air data keeps its sensor
+    assert not ins_suite.missing(flown.measures)
+
+
+@pytest.mark.long
+def test_incremental_ndi_flies_the_stuck_ailerons_on_a_tactical_ins():
+    """INDI with its sensor suite's inertial part replaced by the tactical INS: every verdict passes on the
+    left ailerons stuck (measured: threshold 1.1 m, the solution 1.7 m off there)."""
+    sc = get_scenario("recover-aileron-stuck")
+    p = {x.name: x.default for x in sc.parameters}
+    p.update(control="indi", nav="ins")
+    r = sc.simulate(p)
+    assert all(v.passed for v in r.verdicts), [str(v) for v in r.verdicts if not v.passed]
+    assert r.metrics["nav.threshold_horizontal_error"] < 5.0
+
+
 @pytest.mark.parametrize("params, message", [
     ({"nav": "gps"}, "nav 'gps': truth or ins"),
     ({"nav_imu": "consumer"}, "nav_imu: options of the navigation solution"),
-    ({"nav": "ins", "control": "andi"}, "not routed through it yet"),
 ])
 def test_bad_navigation_options_are_refused(params, message):
     sc = get_scenario("recover-nominal")

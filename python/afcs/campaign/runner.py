@@ -367,6 +367,24 @@ def _montecarlo_runs(quick, draws=None):
     return runs
 
 
+#: The navigations of the threshold-dispersion campaign: the truth, and the INS on two grades.
+NAVIGATIONS = ("truth", "tactical", "consumer")
+
+
+def _navigation_runs(quick, draws=None):
+    """recover-nominal at each Monte Carlo draw's conditions (no failure time: nothing fails), once per
+    navigation, the draw's number seeding the INS; --quick: one draw, truth and tactical."""
+    n = 1 if quick else (draws or MONTECARLO_DRAWS)
+    navs = NAVIGATIONS[:2] if quick else NAVIGATIONS
+    runs = []
+    for i in range(n):
+        cond = {k: v for k, v in montecarlo_conditions(i).items() if k != "fault_time"}
+        for nav in navs:
+            extra = {"nav": "truth"} if nav == "truth" else {"nav": "ins", "nav_imu": nav, "nav_seed": i}
+            runs.append({**cond, **extra})
+    return runs
+
+
 CAMPAIGNS = {c.name: c for c in (
     Campaign(
         name="recover-ftc",
@@ -399,6 +417,25 @@ CAMPAIGNS = {c.name: c for c in (
         grid={"scenario": list(_RECOVER), "control": ["baseline", "andi", "indi"], "pilot": ["model"]},
         quick={"scenario": ["recover-rudder-runaway"], "control": ["baseline", "andi"], "pilot": ["model"]},
         timeseries=_RECOVER_COLUMNS,
+    ),
+    Campaign(
+        name="recover-navigation",
+        scenario="recover-nominal",
+        description="threshold dispersion flown on the truth against the GNSS-aided INS (book ch. 1 in the loop): "
+                    f"the RECOVER profile at {MONTECARLO_DRAWS} seeded Monte Carlo draws (weight, CG, wind, "
+                    "turbulence) on the truth and on tactical and consumer INS, paired by draw",
+        grid={"draw": list(range(MONTECARLO_DRAWS)), "navigation": list(NAVIGATIONS)},
+        sample=_navigation_runs,
+        timeseries=("t", "along_m", "cross_m", "h"),
+    ),
+    Campaign(
+        name="ins-montecarlo",
+        scenario="ins-flight",
+        description="consistency of the loosely and tightly coupled filters on JSBSim's truth (book ch. 1): "
+                    "ins-flight at seeds 0-19, mean NEES at three times and the NIS of every fix against their "
+                    "chi-square intervals",
+        grid={"coupling": ["loose", "tight"], "seed": list(range(20))},
+        quick={"coupling": ["loose"], "seed": [0, 1]},
     ),
     Campaign(
         name="ch47-envelope",

@@ -33,10 +33,11 @@ from .tight import TightEKF
 __all__ = ["GYRO_OUTPUTS", "NAV_LOGS", "TRACKING_LIMIT", "NavStats", "NAV_REPLACES", "NavSettings", "Navigator", "OnNavigation"]
 
 #: What a Navigator logs (SI): its solution, its errors against the truth (north, east, down position in
-#: m; velocity and attitude error magnitudes), its 1-sigma bounds, NEES and whether a fix came.
+#: m; velocity and attitude error magnitudes), its 1-sigma bounds, NEES, whether a fix came since the last
+#: log, and that fix's NIS (NaN without one).
 NAV_LOGS = ("nav_lat", "nav_lon", "nav_h", "nav_vn", "nav_ve", "nav_vd", "nav_phi", "nav_theta", "nav_psi",
             "nav_err_n", "nav_err_e", "nav_err_d", "nav_err_v", "nav_err_att", "nav_sig_n", "nav_sig_e",
-            "nav_sig_d", "nav_nees", "nav_fix")
+            "nav_sig_d", "nav_nees", "nav_fix", "nav_nis")
 
 
 @dataclass
@@ -217,10 +218,11 @@ class Navigator(Law):
             self.ekf = LooseEKF(start, s.imu, s.filter)
         self._k = 0
         self.rates = np.array([m[k] for k in GYRO_OUTPUTS])
+        self.specific_force = np.array([m["fx_cg"], m["fy_cg"], m["fz_cg"]])
         self.stats = NavStats()
         self._every = int(round(s.imu_hz / s.gnss_hz)) if s.gnss else 0
         self._log_every = 1 if s.log_hz is None else max(1, int(round(s.imu_hz / s.log_hz)))
-        self._out, self._fixed = None, 0.0
+        self._out, self._fixed, self._nis = None, 0.0, math.nan
 
     def step(self, t, m):
         s = self.s
@@ -233,7 +235,7 @@ class Navigator(Law):
             # the interval's mean rate and force, trapezoidal from its two ends
             pw, pf = self._prev
             dth, dv = self.imu.sample(0.5 * (w + pw), 0.5 * (f + pf))
-            self._last_dtheta = dth
+            self._last_dtheta, self._last_dv = dth, dv
             ekf.predict(dth, dv, dt)
         self._prev = (w, f)
         self._k += 1
@@ -260,10 +262,15 @@ class Navigator(Law):
             # less the estimated bias and the rotation of the l-frame (Earth and transport rates)
             w_il = earth_rate_l(st.lat) + transport_rate_l(st.lat, st.h, st.v)
             self.rates = self._last_dtheta / dt - ekf.gyro_bias - dcm_from_quat(st.q).T @ w_il
+            # the accelerometers likewise: the last increment over its interval, less the estimated bias
+            self.specific_force = self._last_dv / dt - ekf.accel_bias
+        if fixed:
+            self._nis = ekf.nis
         self._fixed = max(self._fixed, fixed)
         if not log:
             return self._out
         fixed, self._fixed = self._fixed, 0.0
+        nis, self._nis = self._nis, math.nan
         e = nav_errors(st, truth, ekf.gyro_bias, ekf.accel_bias, self.imu.gyro_bias, self.imu.accel_bias)
         mm, nn = radii(truth.lat)
         sig = ekf.sigma()
@@ -274,17 +281,19 @@ class Navigator(Law):
                 "nav_err_d": -e[2], "nav_err_v": float(np.linalg.norm(e[3:6])),
                 "nav_err_att": float(np.linalg.norm(e[6:9])), "nav_sig_n": sig[0] * (mm + truth.h),
                 "nav_sig_e": sig[1] * (nn + truth.h) * math.cos(truth.lat), "nav_sig_d": sig[2],
-                "nav_nees": ekf.nees(truth, self.imu.gyro_bias, self.imu.accel_bias), "nav_fix": fixed}
+                "nav_nees": ekf.nees(truth, self.imu.gyro_bias, self.imu.accel_bias), "nav_fix": fixed,
+               "nav_nis": nis}
         self.stats.add(out)
         self._out = out
         return out
 
 
 #: What a law flying on the navigation solution reads from it instead of the truth: position (geodetic,
-#: and north/east of the start moved by the INS's position error), velocity, attitude, body rates (the
-#: compensated gyros), and the height above ground moved by the INS's height error.
+#: and north/east of the start moved by the INS's position error), velocity, attitude, body rates and
+#: specific force (the compensated gyros and accelerometers), and the height above ground moved by the
+#: INS's height error.
 NAV_REPLACES = ("lat", "lon", "x", "y", "z", "h", "vn", "ve", "vd", "hdot", "vground", "phi", "theta", "psi",
-                "p", "q", "r")
+                "p", "q", "r", "fx_cg", "fy_cg", "fz_cg")
 
 
 class OnNavigation(Law):
@@ -334,6 +343,8 @@ class OnNavigation(Law):
         roll, pitch, yaw = st.euler
         out.update(phi=roll, theta=pitch, psi=yaw % (2 * math.pi))
         out.update(p=self.nav.rates[0], q=self.nav.rates[1], r=self.nav.rates[2])
+        f = self.nav.specific_force
+        out.update(fx_cg=f[0], fy_cg=f[1], fz_cg=f[2])
         return {k: out[k] for k in self.law.measures}
 
     def reset(self, t0, m):

@@ -45,11 +45,12 @@ def success_plot(table, variables, bins=4):
     return fig
 
 
-def threshold_plot(table):
-    """Where each run crossed the threshold: lateral offset against height error, per law."""
+def threshold_plot(table, by="param.control"):
+    """Where each run crossed the threshold: lateral offset against height error, per value of column `by`
+    (the law, or what the run flew on)."""
     fig, ax = plt.subplots(figsize=(5.5, 4.2))
     x, y = "metric.final.threshold_cross", "metric.final.threshold_height_error"
-    for law, d in table.groupby("param.control", sort=False):
+    for law, d in table.groupby(by, sort=False):
         if x in d and y in d:
             ok = d["passed"].astype(bool)
             ax.plot(d.loc[ok, x], d.loc[ok, y], "o", ms=4, label=f"{law}: passed")

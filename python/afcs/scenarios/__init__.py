@@ -28,6 +28,7 @@ _MODULES = {
     "gust_ortfir": ("GustORTFIRScenario", ("gust-ortfir",)),
     "ins": ("InsFlightScenario", ("ins-flight",)),
     "ins_coupling": ("InsCouplingScenario", ("ins-coupling",)),
+    "ins_static": ("InsStaticScenario", ("ins-static",)),
 }
 
 

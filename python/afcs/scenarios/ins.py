@@ -18,7 +18,15 @@ from ..assess import Criterion, evaluate
 from ..errors import ParameterError
 from .base import Parameter, Scenario, ScenarioResult
 
-__all__ = ["InsFlightScenario", "fly_profile"]
+__all__ = ["InsFlightScenario", "NEES_CHECKS", "fly_profile"]
+
+#: Times at which ins-flight reports its NEES, from its outage windows: aided before the outage, at the
+#: outage's end, and 60 s after it (NaN where a run has no outage or ends before).
+NEES_CHECKS = {
+    "aided": lambda outages: outages[0][0] - 10.0 if outages else 90.0,
+    "outage_end": lambda outages: outages[0][1] - 0.5 if outages else math.nan,
+    "after": lambda outages: outages[0][1] + 60.0 if outages else math.nan,
+}
 
 
 def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
@@ -117,6 +125,13 @@ class InsFlightScenario(Scenario):
              "max_attitude_error": float(df["nav_err_att"].max()),
              "max_velocity_error": float(df["nav_err_v"].max()),
              "mean_nees": float(df["nav_nees"][df["t"] > settle].mean())}
+        # for a Monte Carlo over seeds (campaign ins-montecarlo): the NEES at fixed times, and the fixes' NIS
+        for name, tc in NEES_CHECKS.items():
+            at = df.iloc[(df["t"] - tc(outages)).abs().argmin()] if math.isfinite(tc(outages)) else None
+            m[f"nees_at.{name}"] = float(at["nav_nees"]) if at is not None and abs(at["t"] - tc(outages)) < 0.2 \
+                else math.nan
+        nis = df["nav_nis"].dropna() if "nav_nis" in df else df.iloc[0:0]
+        m["nis_sum"], m["nis_count"] = float(nis.sum()), float(len(nis))
         if outages:
             a, b = outages[0]
             end = (df["t"] > b - 1.0) & (df["t"] < b)

@@ -300,10 +300,6 @@ class RecoverScenario(Scenario):
             given = [p.name for p in self.parameters if p.name in _NAV_ONLY and params[p.name] != p.default]
             if given:
                 raise ParameterError(f"{', '.join(given)}: options of the navigation solution (-p nav=ins)")
-        elif params["control"] != "baseline" or params["pilot"] != "none":
-            raise ParameterError("nav=ins: the baseline autopilot flies on the navigation solution; the "
-                                 "fault-tolerant laws' and the pilot model's measurements are not routed through "
-                                 "it yet")
         if params["control"] == "baseline":
             # the baseline laws fly on the truth with no allocation or identification: an option of
             # the fault-tolerant laws given to them would be silently ignored
@@ -410,12 +406,27 @@ class RecoverScenario(Scenario):
         return values
 
     @staticmethod
-    def _on_navigation(law, params):
-        """`law` flying on the GNSS-aided INS's solution (afcs.nav) instead of the truth."""
-        from ..nav.onboard import Navigator, NavSettings, OnNavigation
+    def _on_navigation(law, params, sensors=None):
+        """`law` flying on the GNSS-aided INS's solution (afcs.nav) instead of the truth.
+
+        With a sensor suite (the fault-tolerant laws'), also the suite it then flies on: without the
+        groups the INS replaces (gyros, accelerometers, attitude, position), and with the truth the
+        Navigator reads passed through exactly.
+        """
+        from ..nav.onboard import NAV_REPLACES, Navigator, NavSettings, OnNavigation
+        from ..sim.sensors import SensorGroup, SensorSpec, SensorSuite
 
         nav = NavSettings(imu=params["nav_imu"], imu_hz=law.rate_hz, gnss=params["nav_gnss"], seed=params["nav_seed"])
-        return OnNavigation(law, Navigator(nav, params["duration"]))
+        flown = OnNavigation(law, Navigator(nav, params["duration"]))
+        if sensors is None:
+            return flown
+        replaced = ("gyros", "accelerometers", "attitude", "position")
+        groups = [g for g in sensors.groups if g.name not in replaced]
+        kept = {n for g in groups for n in g.specs}
+        exact = [n for n in dict.fromkeys((*flown.nav.measures, *NAV_REPLACES, "h")) if n not in kept]
+        groups.append(SensorGroup("navigation", {n: SensorSpec() for n in exact},
+                                  "the Navigator's truth inputs and what its solution replaces", passthrough=True))
+        return flown, SensorSuite(groups, seed=sensors.seed)
 
     @staticmethod
     def _pilot_model(params, tr, plan, start, mode, ftc=None, yaw_damper=None, hands_off=()):
@@ -468,7 +479,13 @@ class RecoverScenario(Scenario):
         sim.set("ftc_engaged", 1.0)
         for name, value in trim_positions(model, tr, law.eff).items():
             sim.set(name, value)
-        sim.add_law(law, sensors=sensors)
+        if params["nav"] == "ins":
+            # the INS takes the place of the inertial reference and hybrid position sensors; the Navigator
+            # reads the truth (its own IMU and receiver models add their errors), the rest of the suite stays
+            flown, sensors = self._on_navigation(law, params, sensors)
+        else:
+            flown = law
+        sim.add_law(flown, sensors=sensors)
         self._ident_context = (model, tr, law) if law.ident is not None else None
         return law
 

@@ -1,0 +1,66 @@
+"""The navigation campaigns' runs and reports: recover-navigation (threshold dispersion, truth against the
+INS, paired by draw) and ins-montecarlo (NEES and NIS against their chi-square intervals)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy.stats import chi2
+
+from afcs.assess.navigation import consistency_table, dispersion_table, navigation_labels
+from afcs.campaign.runner import get_campaign, montecarlo_conditions
+
+
+def test_the_dispersion_campaign_flies_each_draw_on_every_navigation_with_common_conditions():
+    runs = get_campaign("recover-navigation").runs()
+    assert len(runs) == 60
+    by_draw = {}
+    for r in runs:
+        by_draw.setdefault(r["turbulence_seed"], []).append(r)
+    for i, rs in by_draw.items():
+        cond = {k: v for k, v in montecarlo_conditions(i).items() if k != "fault_time"}
+        assert [r.get("nav_imu", "truth") for r in rs] == ["truth", "tactical", "consumer"]
+        for r in rs:
+            assert {k: r[k] for k in cond} == cond                          # the same weather and weight
+            assert r.get("nav_seed", i) == i
+    assert len(get_campaign("recover-navigation").runs(quick=True)) == 2
+
+
+def _table(cross):
+    rows = []
+    for nav, imu, offsets in cross:
+        for i, x in enumerate(offsets):
+            rows.append({"param.nav": nav, "param.nav_imu": imu, "param.turbulence_seed": i, "passed": abs(x) < 15,
+                         "metric.reached_threshold": 1.0, "metric.final.threshold_cross": x,
+                         "metric.final.threshold_height_error": 0.5 * x,
+                         "metric.nav.threshold_horizontal_error": 2.0 if nav == "ins" else np.nan})
+    return pd.DataFrame(rows)
+
+
+def test_dispersion_pairs_each_ins_run_with_its_draws_truth_run():
+    truth = [1.0, -2.0, 3.0, 0.5]
+    ins = [1.5, -1.0, 3.5, 20.0]
+    d = dispersion_table(_table([("truth", None, truth), ("ins", "tactical", ins)])).set_index("navigation")
+    assert list(navigation_labels(_table([("truth", None, [0.0]), ("ins", "consumer", [0.0])]))) == \
+        ["truth", "ins consumer"]
+    change = np.subtract(ins, truth)
+    assert d.loc["ins tactical", "cross_change_mean"] == pytest.approx(change.mean())
+    assert d.loc["ins tactical", "cross_change_std"] == pytest.approx(change.std(ddof=1))
+    assert d.loc["ins tactical", "cross_std"] == pytest.approx(np.std(ins, ddof=1))
+    assert d.loc["truth", "passed"] == 4 and d.loc["ins tactical", "passed"] == 3
+    assert d.loc["ins tactical", "nav_error_at_threshold"] == 2.0
+
+
+def test_consistency_judges_the_mean_nees_and_nis_against_chi_square():
+    """Draws of chi-square(15) NEES pass; the same scaled by 1.5 (an over-confident filter) fail."""
+    rng = np.random.default_rng(3)
+    n = 40
+    good = pd.DataFrame({"metric.nees_at.aided": rng.chisquare(15, n), "metric.nis_count": 100.0,
+                         "metric.nis_sum": [rng.chisquare(6, 100).sum() for _ in range(n)]})
+    c = consistency_table(good).set_index("statistic")
+    assert c["inside"].all(), c
+    lo, hi = chi2.ppf([0.005, 0.995], 15 * n) / n
+    assert c.loc["NEES at aided", "low"] == pytest.approx(lo) and c.loc["NEES at aided", "high"] == pytest.approx(hi)
+    bad = good.assign(**{"metric.nees_at.aided": 1.5 * good["metric.nees_at.aided"],
+                         "metric.nis_sum": 1.5 * good["metric.nis_sum"]})
+    assert not consistency_table(bad)["inside"].any()
+    assert "NIS of every fix" not in set(consistency_table(good, measurement_dof=None)["statistic"])
