@@ -281,7 +281,7 @@ def test_list_is_a_short_table_and_show_gives_one_in_full(tmp_path, capsys, monk
     assert main(["list", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
     assert {c["name"] for c in data["campaigns"]} == {"ch47-envelope", "recover-ftc", "recover-montecarlo",
-                                                      "recover-piloted"}
+                                                      "recover-piloted", "recover-navigation", "ins-montecarlo"}
 
     monkeypatch.chdir(tmp_path)
     assert main(["show", "qballx4-square"]) == 0

@@ -83,6 +83,28 @@ def test_flight1862_script_separates_the_engines(tmp_path, repo, jsbsim_cli):
     assert abs(d["attitude/phi-rad"][-1]) < 0.17
 
 
+def test_navigation_faults_script_biases_the_gyro_and_limits_the_receiver(tmp_path, repo, jsbsim_cli):
+    """The channels of systems/navigation-sensors.xml from a plain script: the roll gyro reads the inertial
+    rate until 5 s and the rate plus 0.02 rad/s after; the receiver may track every satellite, none in
+    the outage (8-10 s), three after it."""
+    d = _run_script("QballX4_navigation_faults", tmp_path, repo, jsbsim_cli)
+    t = d["Time"]
+    bias = [g - w for g, w in zip(d["sensors/imu/gyro-x-rad_sec"], d["velocities/pi-rad_sec"])]
+    limit = d["sensors/gnss/tracking-limit"]
+    for k, tt in enumerate(t):
+        if tt < 4.98:
+            assert bias[k] == pytest.approx(0.0, abs=1e-12) and limit[k] == 32.0
+        elif 5.02 < tt < 7.98:
+            assert bias[k] == pytest.approx(0.02, abs=1e-12) and limit[k] == 32.0
+        elif 8.02 < tt < 9.98:
+            assert limit[k] == 0.0
+        elif tt > 10.02:
+            assert limit[k] == 3.0
+    for axis, rate in (("y", "qi"), ("z", "ri")):
+        assert max(abs(g - w) for g, w in zip(d[f"sensors/imu/gyro-{axis}-rad_sec"], d[f"velocities/{rate}-rad_sec"])) < 1e-12
+    assert min(d["h-agl-ft"][-50:]) * 0.3048 > 0.8                             # still hovering
+
+
 def test_rudder_runaway_script_rolls_the_aircraft_over(tmp_path, repo, jsbsim_cli):
     d = _run_script("B747RECOVER_rudder_runaway", tmp_path, repo, jsbsim_cli)
     t, rud, lim = d["Time"], d["fcs/rudder-upper-pos-rad"], d["hydraulics/rudder-upper/blowdown-rad"]

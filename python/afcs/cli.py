@@ -592,12 +592,14 @@ def _consistency_report(table, out, quiet=False):
     from .assess.navigation import consistency_markdown, consistency_table
 
     parts, texts = [], []
-    for coupling, d in table.groupby(table.get("param.coupling", pd.Series("loose", index=table.index)), sort=False):
-        # the NEES is over the 15 navigation states in both; a tight update's NIS has 2 per satellite
-        # tracked, which the runs do not log, so only the loose filter's NIS is judged
-        c = consistency_table(d, dof=15, measurement_dof=None if coupling == "tight" else 6)
-        parts.append(c.assign(coupling=coupling))
-        texts.append(f"{coupling} coupling:\n\n" + consistency_markdown(c))
+    coupling = table.get("param.coupling", pd.Series("loose", index=table.index)).fillna("loose")
+    estimator = table.get("param.estimator", pd.Series("ekf", index=table.index)).fillna("ekf")
+    for (cp, est), d in table.groupby([coupling, estimator], sort=False):
+        # the NEES is over the 15 navigation states in all; a tight update's NIS has 2 per satellite
+        # tracked, which the runs do not log, so only the loose filters' NIS is judged
+        c = consistency_table(d, dof=15, measurement_dof=None if cp == "tight" else 6)
+        parts.append(c.assign(coupling=cp, estimator=est))
+        texts.append(f"{cp}ly coupled {est.upper()}:\n\n" + consistency_markdown(c))
     text = "\n\n".join(texts)
     (out / "consistency.md").write_text(text + "\n")
     pd.concat(parts, ignore_index=True).to_json(out / "consistency.json", orient="records", indent=1)

@@ -64,3 +64,22 @@ def test_consistency_judges_the_mean_nees_and_nis_against_chi_square():
                          "metric.nis_sum": 1.5 * good["metric.nis_sum"]})
     assert not consistency_table(bad)["inside"].any()
     assert "NIS of every fix" not in set(consistency_table(good, measurement_dof=None)["statistic"])
+
+
+def test_the_consistency_campaign_flies_three_filters_on_the_same_seeds():
+    runs = get_campaign("ins-montecarlo").runs()
+    kinds = {}
+    for r in runs:
+        kinds.setdefault((r["coupling"], r.get("estimator", "ekf")), set()).add(r["seed"])
+    assert kinds == {("loose", "ekf"): set(range(20)), ("loose", "ukf"): set(range(20)),
+                     ("tight", "ekf"): set(range(20))}
+
+
+def test_the_ukf_is_loosely_coupled_and_named_estimators_only():
+    from afcs.errors import ParameterError
+    from afcs.nav.onboard import NavSettings
+
+    with pytest.raises(ParameterError, match="loosely coupled"):
+        NavSettings(coupling="tight", estimator="ukf")
+    with pytest.raises(ParameterError, match="'ekf' or 'ukf'"):
+        NavSettings(estimator="particle")

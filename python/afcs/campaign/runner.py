@@ -431,11 +431,12 @@ CAMPAIGNS = {c.name: c for c in (
     Campaign(
         name="ins-montecarlo",
         scenario="ins-flight",
-        description="consistency of the loosely and tightly coupled filters on JSBSim's truth (book ch. 1): "
-                    "ins-flight at seeds 0-19, mean NEES at three times and the NIS of every fix against their "
-                    "chi-square intervals",
-        grid={"coupling": ["loose", "tight"], "seed": list(range(20))},
+        description="consistency of the navigation filters on JSBSim's truth (book ch. 1): ins-flight at seeds "
+                    "0-19 with the loosely coupled EKF and UKF and the tightly coupled EKF, mean NEES at three "
+                    "times and the NIS of every fix against their chi-square intervals",
+        grid={"coupling": ["loose"], "estimator": ["ekf", "ukf"], "seed": list(range(20))},
         quick={"coupling": ["loose"], "seed": [0, 1]},
+        extra=tuple({"coupling": "tight", "seed": i} for i in range(20)),
     ),
     Campaign(
         name="ch47-envelope",

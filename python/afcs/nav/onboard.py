@@ -29,6 +29,7 @@ from .imu import Imu, get_grade
 from .rotations import dcm_from_euler, dcm_from_quat, quat_from_dcm
 from .strapdown import NavState
 from .tight import TightEKF
+from .ukf import LooseUKF
 
 __all__ = ["GYRO_OUTPUTS", "NAV_LOGS", "TRACKING_LIMIT", "NavStats", "NAV_REPLACES", "NavSettings", "Navigator", "OnNavigation"]
 
@@ -72,6 +73,8 @@ class NavSettings:
         receiver, `gnss` only switches aiding on).
     ranging : RangingSettings
         The ranging receiver of tight coupling.
+    estimator : {"ekf", "ukf"}
+        The loosely coupled filter: :class:`~afcs.nav.ekf.LooseEKF` or :class:`~afcs.nav.ukf.LooseUKF`.
     log_hz : float or None
         Rate of the logs' errors against the truth, bounds and NEES, Hz (every ``round(imu_hz / log_hz)``
         IMU steps; None: every step). They are diagnostics, not navigation: at the recorder's rate they
@@ -91,11 +94,16 @@ class NavSettings:
     coupling: str = "loose"
     ranging: RangingSettings = field(default_factory=RangingSettings)
     log_hz: float | None = 10.0
+    estimator: str = "ekf"
 
     def __post_init__(self):
         check_numbers(self)
         if self.coupling not in ("loose", "tight"):
             raise ParameterError(f"coupling {self.coupling!r}: 'loose' or 'tight'")
+        if self.estimator not in ("ekf", "ukf"):
+            raise ParameterError(f"estimator {self.estimator!r}: 'ekf' or 'ukf'")
+        if self.estimator == "ukf" and self.coupling == "tight":
+            raise ParameterError("the UKF is loosely coupled: estimator 'ukf' takes coupling 'loose'")
         if self.log_hz is not None and not self.log_hz > 0.0:
             raise ParameterError(f"log rate {self.log_hz!r} Hz: positive, or None for every step")
         if self.coupling == "tight" and self.latency != 0.0:
@@ -215,7 +223,7 @@ class Navigator(Law):
         else:
             if s.gnss:
                 self.gnss = GnssReceiver(s.gnss, s.gnss_hz, latency=s.latency, outages=s.outages, seed=s.seed)
-            self.ekf = LooseEKF(start, s.imu, s.filter)
+            self.ekf = (LooseUKF if s.estimator == "ukf" else LooseEKF)(start, s.imu, s.filter)
         self._k = 0
         self.rates = np.array([m[k] for k in GYRO_OUTPUTS])
         self.specific_force = np.array([m["fx_cg"], m["fy_cg"], m["fz_cg"]])

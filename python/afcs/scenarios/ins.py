@@ -85,6 +85,7 @@ class InsFlightScenario(Scenario):
         Parameter("duration", 300.0, "length of the run", "s", 60.0, 3000.0),
         Parameter("seed", 0, "seed of the IMU, receiver and initial errors", "", 0, 2**31 - 1),
         Parameter("coupling", "loose", "integration: loose (the receiver's fixes) or tight (pseudoranges)"),
+        Parameter("estimator", "ekf", "the loosely coupled filter: ekf, or ukf (afcs.nav.ukf)"),
     )
 
     def simulate(self, params, progress=None):
@@ -105,7 +106,8 @@ class InsFlightScenario(Scenario):
         events = [Event(a, {"failures/gnss/outage": 1}, "GNSS outage"), Event(b, {"failures/gnss/outage": 0})] \
             if outages else []
         nav = NavSettings(imu=params["imu"], imu_hz=params["imu_hz"], gnss=params["gnss"], gnss_hz=params["gnss_hz"],
-                          latency=params["latency"], seed=params["seed"], coupling=params["coupling"])
+                          latency=params["latency"], seed=params["seed"], coupling=params["coupling"],
+                          estimator=params["estimator"])
         res = fly_profile(nav, params["duration"], progress=progress, events=events)
         metrics = self._metrics(res.timeseries, outages, acc, params["gnss_hz"])
         return ScenarioResult(self.name, params, res, metrics, evaluate(self.criteria(params), metrics))
