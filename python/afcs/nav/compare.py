@@ -58,10 +58,10 @@ from scipy.integrate import solve_ivp
 
 from ..earth import A, E2, OMEGA_E, normal_gravity
 from ..errors import ParameterError
-from .ekf import LooseEKF, LooseSettings
+from .ekf import LooseEKF, LooseSettings, perturbed
 from .gnss import GnssReceiver, get_gnss
 from .imu import G0, Imu, get_grade
-from .rotations import NED_TO_ENU, dcm_from_quat, quat_from_dcm, quat_from_rotvec, quat_multiply
+from .rotations import NED_TO_ENU, dcm_from_quat, quat_from_dcm
 from .strapdown import NavState
 
 __all__ = ["FilterScore", "PyinsComparison", "compare_with_pyins", "exact_flight"]
@@ -338,12 +338,8 @@ def compare_with_pyins(seconds=600.0, imu_hz=100.0, gnss_hz=1.0, grade="tactical
             fixes[k] = (fix, gnss.measurement_noise(truth["lat"][k], truth["h"][k]))
     s = LooseSettings()
     rng = np.random.default_rng([int(seed), 3])
-    lat0, lon0, h0 = truth["lat"][0], truth["lon"][0], truth["h"][0]
-    mm, nn = _radii(lat0)
-    start = NavState(lat0 + rng.normal() * s.position / (mm + h0),
-                     lon0 + rng.normal() * s.position / ((nn + h0) * math.cos(lat0)), h0 + rng.normal() * s.position,
-                     truth["v"][0] + rng.normal(size=3) * s.velocity, quat_from_dcm(truth["R"][0]))
-    start.q = quat_multiply(quat_from_rotvec(rng.normal(size=3) * np.array([s.tilt, s.tilt, s.heading])), start.q)
+    start = perturbed(NavState(truth["lat"][0], truth["lon"][0], truth["h"][0], truth["v"][0].copy(),
+                               quat_from_dcm(truth["R"][0])), s, rng)
 
     # ours
     ekf = LooseEKF(start, g, s)
