@@ -15,4 +15,15 @@ body frame is JSBSim's, forward-right-down. Modules:
   presets.
 - :mod:`~afcs.nav.errors`: the 15-state error model (eqs 77, 89-101) and the
   Schuler analysis of section 3.7.
+- :mod:`~afcs.nav.gnss`: a receiver's position and velocity fixes.
+- :mod:`~afcs.nav.ekf`: the loosely coupled 15-state EKF (eqs 141-150).
+- :mod:`~afcs.nav.ukf`: its unscented variant (section 5.4).
+- :mod:`~afcs.nav.constellation`, :mod:`~afcs.nav.ranging`: the nominal GPS
+  constellation, pseudoranges, rates and the receiver clock.
+- :mod:`~afcs.nav.tight`: the tightly coupled EKF on pseudoranges.
+- :mod:`~afcs.nav.onboard`: the chain on a Simulation's truth, and laws flying
+  on its solution.
+- :mod:`~afcs.nav.truth`, :mod:`~afcs.nav.trials`, :mod:`~afcs.nav.compare`:
+  exact reference flights, loose-against-tight trials, and the comparison
+  with pyins.
 """
