@@ -240,9 +240,12 @@ class Navigator(Law):
         w = np.array([m[k] for k in GYRO_OUTPUTS])
         f = np.array([m["fx_cg"], m["fy_cg"], m["fz_cg"]])
         if self._k > 0:
-            # the interval's mean rate and force, trapezoidal from its two ends
+            # the interval's mean rate and force, trapezoidal from its two ends; but on the first interval
+            # the force at its end only: the specific force JSBSim reports at the initial condition is the
+            # IC's evaluation (engines before their first update: 0.25 m/s^2 off on the B747RECOVER's
+            # trim), not the force of the first step, and its half would put 3 mm/s into the velocity
             pw, pf = self._prev
-            dth, dv = self.imu.sample(0.5 * (w + pw), 0.5 * (f + pf))
+            dth, dv = self.imu.sample(0.5 * (w + pw), f if self._k == 1 else 0.5 * (f + pf))
             self._last_dtheta, self._last_dv = dth, dv
             ekf.predict(dth, dv, dt)
         self._prev = (w, f)
