@@ -23,24 +23,47 @@ def perfect():
     return _fly(NavSettings(imu=GRADES["navigation"].scaled(0.0), gnss=None, initial_errors=False))
 
 
-def test_with_a_perfect_imu_the_ins_follows_jsbsim_through_the_turn(perfect):
-    """Free inertial, exact increments of JSBSim's rates and specific force: after 300 s, a 25 deg turn
-    among them, the INS is within 2.5 m of JSBSim horizontally and 0.1 deg in attitude (the vertical
-    channel, unaided, within 3 m).
+def _gravity_difference(lat, lon, h):
+    """JSBSim's gravity (its J2 gravitation and the centrifugal term, as the CasADi model has them) less
+    the INS's normal gravity (Somigliana), east-north-up, m/s^2."""
+    import casadi as ca
+
+    from afcs.model import planet
+    from afcs.nav.frames import geodetic_to_ecef, gravity_l, rotation_e_l
+    from afcs.units import FT
+
+    r = geodetic_to_ecef(lat, lon, h)
+    g = np.array(ca.DM(planet.gravitation_ecef(ca.DM(r / FT)))).ravel() * FT
+    w = np.array([0.0, 0.0, planet.OMEGA])
+    return rotation_e_l(lat, lon) @ (g - np.cross(w, np.cross(w, r))) - gravity_l(lat, h)
+
+
+def test_with_a_perfect_imu_the_ins_follows_jsbsim_but_for_its_gravity_model(perfect):
+    """Free inertial, exact increments of JSBSim's rates and specific force, 300 s with a 25 deg turn: the
+    INS parts from JSBSim only as the two gravity models do. JSBSim's J2 gravity has a north component
+    of -4.6e-5 m/s^2 on the geodetic vertical (a 1 arcsec deflection) and is 3.1e-5 m/s^2 stronger than
+    normal gravity at 52 deg; the INS knows neither. So the north error follows the Schuler response to
+    that force, dg / ws^2 (1 - cos ws t) (2.04 m at 300 s), and the down error the vertical channel's
+    0.5 dg t^2 (1.39 m): within 10 % of both, with their signs. The east error stays small (the turn), the
+    attitude within 0.1 deg.
 
     The first interval's velocity error is below 1.5 mm/s: it was 4.1 mm/s while that interval took half
     of the specific force JSBSim reports at the initial condition, which is the IC's evaluation (0.25
-    m/s^2 off), not the first step's. Measured now 1.0 mm/s there and 1.99 m after 300 s (0.26 m before
-    the turn), at a 40 and at a 120 Hz IMU alike. The 1.1 m measured before was that start error and the
-    turn's of opposite sign; what the turn adds (a velocity error of about 2 cm/s) is not explained yet
-    (docs/nav.md)."""
+    m/s^2 off), not the first step's (measured now 1.0 mm/s)."""
     df = perfect
     assert df["phi"].abs().max() > math.radians(20.0)                       # the turn was flown
     assert df["nav_err_v"].iloc[1] < 1.5e-3
-    assert np.hypot(df["nav_err_n"], df["nav_err_e"]).max() < 2.5
-    assert df["nav_err_d"].abs().max() < 3.0
+    first = df.iloc[0]
+    dg = _gravity_difference(first["nav_lat"], first["nav_lon"], first["nav_h"])
+    assert -6e-5 < dg[1] < -3e-5 and 2e-5 < -dg[2] < 4e-5                     # the models' difference
+    end = df.iloc[(df["t"] - 300.0).abs().argmin()]
+    ws = math.sqrt(9.81 / 6.37e6)
+    north = -dg[1] / ws ** 2 * (1.0 - math.cos(ws * end["t"]))
+    down = -0.5 * -dg[2] * end["t"] ** 2             # stronger true gravity: the INS stays high
+    assert end["nav_err_n"] == pytest.approx(north, rel=0.1)
+    assert end["nav_err_d"] == pytest.approx(down, rel=0.1)
+    assert df["nav_err_e"].abs().max() < 0.5
     assert df["nav_err_att"].max() < math.radians(0.1)
-    assert df["nav_err_v"].max() < 0.05
 
 
 def test_aided_a_tactical_ins_stays_inside_its_bounds_and_an_outage_grows_and_recovers():
