@@ -7,6 +7,8 @@ gravity of Somigliana's formula to about 1e-5 m/s^2.
 
 import math
 
+import numpy as np
+
 A = 6378137.0                     #: semi-major axis, m
 F = 1.0 / 298.257223563           #: flattening
 B = A * (1.0 - F)                 #: semi-minor axis, m
@@ -17,19 +19,24 @@ GAMMA_A = 9.7803253359            #: normal gravity at the equator, m/s^2
 GAMMA_B = 9.8321849378            #: normal gravity at the poles, m/s^2
 
 
+def _lib(x):
+    """numpy for arrays, math for numbers: one formula serves both, a number at math's speed."""
+    return np if isinstance(x, np.ndarray) else math
+
+
 def normal_gravity(lat, h=0.0):
     """Apparent gravity at rest on the WGS84 Earth.
 
     Parameters
     ----------
-    lat : float
+    lat : float or numpy.ndarray
         Geodetic latitude, rad.
-    h : float, optional
+    h : float or numpy.ndarray, optional
         Height above the ellipsoid, m (free-air gradient to first order).
 
     Returns
     -------
-    float
+    float or numpy.ndarray
         Magnitude of gravity plus centrifugal acceleration, m/s^2.
 
     Examples
@@ -39,8 +46,9 @@ def normal_gravity(lat, h=0.0):
     >>> round(normal_gravity(math.pi / 2), 7)
     9.8321849
     """
-    s2, c2 = math.sin(lat) ** 2, math.cos(lat) ** 2
-    g0 = (A * GAMMA_A * c2 + B * GAMMA_B * s2) / math.sqrt(A * A * c2 + B * B * s2)
+    lib = _lib(lat)
+    s2, c2 = lib.sin(lat) ** 2, lib.cos(lat) ** 2
+    g0 = (A * GAMMA_A * c2 + B * GAMMA_B * s2) / lib.sqrt(A * A * c2 + B * B * s2)
     m = OMEGA_E**2 * A * A * B / GM
     return g0 * (1.0 - 2.0 / A * (1.0 + F + m - 2.0 * F * s2) * h + 3.0 * h * h / (A * A))
 
@@ -50,14 +58,15 @@ def radii_of_curvature(lat):
 
     Parameters
     ----------
-    lat : float
+    lat : float or numpy.ndarray
         Geodetic latitude, rad.
 
     Returns
     -------
-    tuple of float
-        ``(R_M, R_N)`` in m.
+    tuple
+        ``(R_M, R_N)`` in m (floats, or arrays like `lat`).
     """
-    s2 = math.sin(lat) ** 2
-    w = math.sqrt(1.0 - E2 * s2)
+    lib = _lib(lat)
+    s2 = lib.sin(lat) ** 2
+    w = lib.sqrt(1.0 - E2 * s2)
     return A * (1.0 - E2) / w**3, A / w

@@ -14,9 +14,9 @@ from afcs.nav.frames import cross, earth_rate_l, gravity_l, radii, transport_rat
 from afcs.nav.gnss import GnssReceiver
 from afcs.nav.imu import Imu
 from afcs.nav.rotations import dcm_from_euler, dcm_from_quat, quat_from_dcm, quat_from_rotvec, quat_multiply
-from afcs.nav.strapdown import NavState, Strapdown
+from afcs.nav.strapdown import COLUMNS, NavState, Strapdown, compensate, mechanise
 from afcs.nav.truth import steady_parallel
-from afcs.nav.ukf import LooseUKF, mechanise
+from afcs.nav.ukf import LooseUKF
 
 LAT, LON, H = math.radians(52.3), math.radians(4.8), 900.0
 # 10 runs, not the EKF test's 20: the UKF costs 2.7 times the EKF (both run on each seed here)
@@ -156,9 +156,11 @@ def _scaled(P):
 
 
 @pytest.mark.parametrize("hold_height", [None, 905.0])
-def test_the_array_mechanisation_is_strapdown_step(hold_height):
-    """mechanise() on k solutions gives what Strapdown.step gives each, to rounding: random positions,
-    velocities to 300 m/s, any attitude, rotations to 0.3 rad a step, 40 steps with coning and sculling."""
+def test_the_column_operations_give_each_solution_what_it_gives_alone(hold_height):
+    """The mechanisation on k solutions as columns (the UKF's sigma points: einsum products, quaternion
+    rotation) gives what Strapdown.step (3-vectors, a direction cosine matrix) gives each, to rounding:
+    random positions, velocities to 300 m/s, any attitude, rotations to 0.3 rad a step, 40 steps with
+    coning and sculling."""
     rng = np.random.default_rng(3)
     k = 7
     starts = [NavState(LAT + 0.3 * rng.normal(), LON + rng.normal(), H + 500.0 * rng.normal(),
@@ -173,7 +175,8 @@ def test_the_array_mechanisation_is_strapdown_step(hold_height):
         dv = rng.normal(size=(3, k)) + np.array([0.0, 0.0, -0.49])[:, None]
         for j, sd in enumerate(ref):
             sd.step(th[:, j], dv[:, j], 0.05)
-        lat, lon, h, v, q = mechanise(lat, lon, h, v, q, th, dv, 0.05, prev, hold_height)
+        alpha, dvc = compensate(th, dv, prev, ops=COLUMNS)
+        lat, lon, h, v, q = mechanise(lat, lon, h, v, q, alpha, dvc, 0.05, hold_height, ops=COLUMNS)
         prev = (th, dv)
     for j, sd in enumerate(ref):
         st = sd.state

@@ -56,13 +56,13 @@ from dataclasses import asdict, dataclass
 import numpy as np
 from scipy.integrate import solve_ivp
 
-from ..earth import A, E2, OMEGA_E, normal_gravity
+from ..earth import normal_gravity, radii_of_curvature
 from ..errors import ParameterError
 from .ekf import LooseEKF, LooseSettings, perturbed
 from .gnss import GnssReceiver, get_gnss
 from .imu import G0, Imu, get_grade
 from .rotations import NED_TO_ENU, dcm_from_quat, quat_from_dcm
-from .strapdown import NavState
+from .strapdown import COLUMNS, NavState
 
 __all__ = ["FilterScore", "PyinsComparison", "compare_with_pyins", "exact_flight"]
 
@@ -84,11 +84,6 @@ def _import_pyins():
             "https://github.com/nmayorov/pyins, with numba: 'pip install --target DIR --no-deps PYINS_CHECKOUT "
             f"numba llvmlite', then run with PYTHONPATH=DIR ({type(e).__name__}: {e})") from e
     return pyins
-
-
-def _radii(lat):
-    w = np.sqrt(1.0 - E2 * np.sin(lat) ** 2)
-    return A * (1.0 - E2) / w ** 3, A / w
 
 
 def exact_flight(seconds, imu_hz, motion="s-turns"):
@@ -126,7 +121,7 @@ def exact_flight(seconds, imu_hz, motion="s-turns"):
     t = np.arange(n + 1) / imu_hz
 
     def rhs(_, y, psi):
-        m, nn = _radii(y[0])
+        m, nn = radii_of_curvature(y[0])
         return [SPEED * math.cos(psi) / (m + h), SPEED * math.sin(psi) / ((nn + h) * math.cos(y[0]))]
 
     sol = solve_ivp(lambda tt, y: rhs(tt, y, HEADING + swing * math.sin(om * tt)), (0.0, t[-1]), [lat0, lon0],
@@ -145,10 +140,8 @@ def exact_flight(seconds, imu_hz, motion="s-turns"):
         r = NED_TO_ENU @ r_nb
         v = SPEED * np.stack([sp, cp, z], -1)
         vdot = SPEED * psid[:, None] * np.stack([cp, -sp, z], -1)
-        m, nn = _radii(lat)
-        w_el = np.stack([-v[:, 1] / (m + h), v[:, 0] / (nn + h), v[:, 0] * np.tan(lat) / (nn + h)], -1)
-        w_ie = OMEGA_E * np.stack([z, np.cos(lat), np.sin(lat)], -1)
-        g = np.vectorize(normal_gravity)(lat, h)
+        w_ie, w_el = (w.T for w in COLUMNS.frame_rates(lat, h, v.T))
+        g = normal_gravity(lat, h)
         f_l = vdot + np.cross(2.0 * w_ie + w_el, v) + np.stack([z, z, g], -1)
         w_lb = np.stack([phid, psid * sr, psid * cr], -1)            # Euler rates, pitch zero
         w_b = np.einsum("kji,kj->ki", r, w_ie + w_el) + w_lb
@@ -245,7 +238,7 @@ class PyinsComparison:
 def _score(name, clock, steps, truth, lat, lon, h, v, r, outages, skip):
     """Errors of a solution at the IMU times 1..N against the truth; `clock` is (wall, cpu) s."""
     tl, th = truth["lat"][1:], truth["h"][1:]
-    m, n = _radii(tl)
+    m, n = radii_of_curvature(tl)
     dp = np.stack([(lat - tl) * (m + th), (lon - truth["lon"][1:]) * (n + th) * np.cos(tl), h - th], -1)
     pos = np.linalg.norm(dp, axis=1)
     vel = np.linalg.norm(v - truth["v"][1:], axis=1)

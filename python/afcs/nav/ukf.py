@@ -35,11 +35,11 @@ not :func:`afcs.nav.ekf.misalignment`'s skew part: the two agree to third
 order, but only the rotation vector inverts the feedback's rotation at tens
 of degrees, where a sigma point of a large heading uncertainty lies.
 
-The sigma points run a copy of :meth:`afcs.nav.strapdown.Strapdown.step` on
-arrays (:func:`mechanise`, the 31 solutions at once, 0.2 ms a step; the
-scalar mechanisation point by point would take 31 x 76 us = 2.4 ms);
-``tests/nav/test_loose_ukf.py`` checks that the copy gives Strapdown's
-numbers to rounding. The whole filter costs 12 ms per second flown with a
+The sigma points run the INS's own mechanisation
+(:func:`afcs.nav.strapdown.mechanise`) on its column operations, the 31
+solutions at once (0.2 ms a step; point by point it would take 31 x 53 us
+= 1.6 ms); ``tests/nav/test_loose_ukf.py`` checks that the columns give
+each solution what one solution alone gives. The whole filter costs 12 ms per second flown with a
 20 Hz IMU (the EKF 4.4 ms) and 42 ms at 100 Hz (the EKF 13 ms).
 
 What it does not do: the update is one Gaussian step. With a heading
@@ -58,74 +58,18 @@ import math
 
 import numpy as np
 
-from ..earth import GAMMA_A, GAMMA_B, GM, OMEGA_E, A, B, E2, F
 from ..errors import ParameterError
 from ..validation import check_real
 from .ekf import LooseEKF
-from .rotations import quat_multiply
+from .strapdown import COLUMNS, compensate, mechanise
 
-__all__ = ["LooseUKF", "mechanise"]
+__all__ = ["LooseUKF"]
 
 #: The error state's dimension.
 N_STATES = 15
 
 
-# -- the mechanisation on arrays, components first (v is 3 x k, q 4 x k, a solution per column): the
-#    formulas of afcs.earth, afcs.nav.frames, afcs.nav.rotations and Strapdown.step on arrays. Products
-#    of vectors and of quaternions are single einsum calls over their structure constants (a numpy call
-#    costs about a microsecond whatever the size, and a cross product written out takes ten)
-
-#: Levi-Civita symbol: ``cross(a, b)_i = EPS_ijk a_j b_k``.
-_EPS = np.zeros((3, 3, 3))
-for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
-    _EPS[_i, _j, _k], _EPS[_i, _k, _j] = 1.0, -1.0
 _CONJ = np.array([1.0, -1.0, -1.0, -1.0])[:, None]
-#: Hamilton's product's structure constants, from rotations.quat_multiply itself: ``(p q)_i = QM_ijk p_j q_k``.
-_QM = np.stack([np.stack([quat_multiply(a, b) for b in np.eye(4)], axis=1) for a in np.eye(4)], axis=1)
-
-
-def _cross(a, b):
-    """Column-wise ``a x b`` of 3 x k arrays."""
-    return np.einsum("ijk,jn,kn->in", _EPS, a, b)
-
-
-def _qmul(p, q):
-    """Column-wise Hamilton product ``p q`` of 4 x k arrays."""
-    return np.einsum("ijk,jn,kn->in", _QM, p, q)
-
-
-def _radii(lat):
-    """WGS84 ``(M, N)`` of an array of latitudes, m (afcs.earth.radii_of_curvature)."""
-    w = np.sqrt(1.0 - E2 * np.sin(lat) ** 2)
-    return A * (1.0 - E2) / (w * w * w), A / w
-
-
-def _gravity(lat, h):
-    """Normal gravity's magnitude, m/s^2 (afcs.earth.normal_gravity)."""
-    s2 = np.sin(lat) ** 2
-    c2 = 1.0 - s2
-    g0 = (A * GAMMA_A * c2 + B * GAMMA_B * s2) / np.sqrt(A * A * c2 + B * B * s2)
-    m = OMEGA_E ** 2 * A * A * B / GM
-    return g0 * (1.0 - 2.0 / A * (1.0 + F + m - 2.0 * F * s2) * h + 3.0 * h * h / (A * A))
-
-
-def _frame_rates(lat, h, v):
-    """``omega_ie^l``, ``omega_el^l`` (3 x k, rad/s) and the radii (m) at arrays of positions and velocities."""
-    m, n = _radii(lat)
-    c, s = np.cos(lat), np.sin(lat)
-    w_ie = np.array([np.zeros_like(lat), OMEGA_E * c, OMEGA_E * s])
-    w_el = np.array([-v[1] / (m + h), v[0] / (n + h), v[0] * (s / c) / (n + h)])
-    return w_ie, w_el, m
-
-
-def _quat_from_rotvec(alpha):
-    """Quaternions (4 x k) of rotation vectors (3 x k): ``(cos a/2, sin(a/2)/a alpha)`` (rotations.quat_from_rotvec).
-
-    Below 1e-8 rad ``sin(a/2)/a`` is 1/2 to double precision.
-    """
-    a = np.sqrt(alpha[0] * alpha[0] + alpha[1] * alpha[1] + alpha[2] * alpha[2])
-    s = np.divide(np.sin(0.5 * a), a, out=np.full_like(a, 0.5), where=a > 1e-8)
-    return np.concatenate([np.cos(0.5 * a)[None], s * alpha])
 
 
 def _rotvec_from_quat(q):
@@ -136,73 +80,6 @@ def _rotvec_from_quat(q):
     # angle / s -> 2 / w as s -> 0 (w -> 1): small rotations stay exact
     k = np.where(small, 2.0 / np.maximum(q[0], 0.5), 2.0 * np.arctan2(s, q[0]) / np.where(small, 1.0, s))
     return k * q[1:]
-
-
-def _rotate(q, x):
-    """``R(q) x`` for quaternions (4 x k) and vectors (3 x k): ``x + w t + u x t`` with ``t = 2 u x x``."""
-    u = q[1:]
-    t = 2.0 * _cross(u, x)
-    return x + q[0] * t + _cross(u, t)
-
-
-def mechanise(lat, lon, h, v, q, dtheta, dv, dt, prev=None, hold_height=None, hold_vu=0.0):
-    """One strapdown step of k solutions at once: :meth:`afcs.nav.strapdown.Strapdown.step` on arrays.
-
-    Arrays are components first (a solution per column), so that the scalar library's elementwise
-    functions apply as they are.
-
-    Parameters
-    ----------
-    lat, lon, h : numpy.ndarray
-        Positions, (k,), rad, rad, m.
-    v : numpy.ndarray
-        ENU velocities, 3 x k, m/s.
-    q : numpy.ndarray
-        Attitudes ``q_b^l``, 4 x k.
-    dtheta, dv : numpy.ndarray
-        Each solution's compensated angle (rad) and velocity (m/s) increments, 3 x k.
-    dt : float
-        The interval, s.
-    prev : tuple of numpy.ndarray, optional
-        The previous interval's ``(dtheta, dv)``, 3 x k each, for the two-sample coning and sculling
-        corrections; without it only the rotation correction applies (a strapdown's first step).
-    hold_height : float or numpy.ndarray, optional
-        The height held (m; one for all or one per solution), as Strapdown's `hold_height`.
-    hold_vu : float or numpy.ndarray
-        The vertical velocity held with it, m/s: zero in Strapdown; a sigma point holds its own error's.
-
-    Returns
-    -------
-    tuple of numpy.ndarray
-        ``(lat, lon, h, v, q)`` at the end of the interval (new arrays).
-    """
-    if not dt > 0.0:
-        raise ParameterError(f"IMU interval {dt!r} s: must be positive")
-    dvc = dv + 0.5 * _cross(dtheta, dv)
-    alpha = dtheta
-    if prev is not None:
-        pth, pdv = prev
-        alpha = dtheta + _cross(pth, dtheta) / 12.0
-        dvc = dvc + (_cross(pth, dv) + _cross(pdv, dtheta)) / 12.0
-    w_ie, w_el, m = _frame_rates(lat, h, v)
-    zeta = (w_ie + w_el) * dt
-    rf = _rotate(q, dvc)
-    df = rf - 0.5 * _cross(zeta, rf)
-    v1 = v + df - _cross(2.0 * w_ie + w_el, v) * dt
-    v1[2] -= _gravity(lat, h) * dt
-    if hold_height is not None:
-        v1[2] = hold_vu
-    vm = 0.5 * (v + v1)
-    lat_m = lat + 0.5 * vm[1] / (m + h) * dt
-    h_m = h + 0.5 * vm[2] * dt
-    m, n = _radii(lat_m)
-    lat1 = lat + vm[1] / (m + h_m) * dt
-    lon1 = lon + vm[0] / ((n + h_m) * np.cos(lat_m)) * dt
-    h1 = np.broadcast_to(hold_height, h.shape).astype(float) if hold_height is not None else h + vm[2] * dt
-    w_ie, w_el, _ = _frame_rates(lat_m, h_m, vm)
-    q1 = _qmul(_qmul(_quat_from_rotvec(-(w_ie + w_el) * dt), q), _quat_from_rotvec(alpha))
-    q1 /= np.sqrt(q1[0] * q1[0] + q1[1] * q1[1] + q1[2] * q1[2] + q1[3] * q1[3])
-    return lat1, lon1, h1, v1, q1
 
 
 class LooseUKF(LooseEKF):
@@ -342,7 +219,7 @@ class LooseUKF(LooseEKF):
             # errors of them, constant (the EKF's rows of zeros), which still enter the other states
             # (its columns: Coriolis, the radii)
             h, v[2] = hold - x[2], -x[5]
-        q = _qmul(_quat_from_rotvec(-x[6:9]), np.broadcast_to(start.q[:, None], (4, k)))
+        q = COLUMNS.qmul(COLUMNS.quat_from_rotvec(-x[6:9]), np.broadcast_to(start.q[:, None], (4, k)))
         bg, ba = self.gyro_bias[:, None] + x[9:12], self.accel_bias[:, None] + x[12:15]
         coning = self.ins.coning
         if prev is not None and coning:
@@ -351,10 +228,11 @@ class LooseUKF(LooseEKF):
         else:
             prev = None
         for dth, dvb, dt in steps:
-            th, dvc = dth[:, None] - bg * dt, dvb[:, None] - ba * dt
-            lat, lon, h, v, q = mechanise(lat, lon, h, v, q, th, dvc, dt, prev, None if hold is None else h,
-                                          -x[5])
-            prev = (th, dvc)
+            th, dvp = dth[:, None] - bg * dt, dvb[:, None] - ba * dt
+            alpha, dvc = compensate(th, dvp, prev, ops=COLUMNS)
+            lat, lon, h, v, q = mechanise(lat, lon, h, v, q, alpha, dvc, dt, None if hold is None else h, -x[5],
+                                          ops=COLUMNS)
+            prev = (th, dvp)
         # each point's error against the INS's own solution at the interval's end
         st = self.ins.state
         y = np.empty_like(x)
@@ -363,7 +241,7 @@ class LooseUKF(LooseEKF):
         y[2] = st.h - h
         y[3:6] = st.v[:, None] - v
         # R~ = exp(E) R: exp(E) is q~ q^-1
-        y[6:9] = _rotvec_from_quat(_qmul(np.broadcast_to(st.q[:, None], (4, k)), q * _CONJ))
+        y[6:9] = _rotvec_from_quat(COLUMNS.qmul(np.broadcast_to(st.q[:, None], (4, k)), q * _CONJ))
         y[9:15] = x[9:15]
         if hold is not None:
             y[2], y[5] = x[2], x[5]
