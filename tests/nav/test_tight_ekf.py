@@ -121,8 +121,13 @@ def test_bad_input_is_refused():
         RangingReceiver(blockages=((50.0, 10.0, 3),))
     with pytest.raises(ParameterError):
         RangingReceiver(blockages=((10.0, 50.0, -1),))
+    for bad in ((10.0, 50.0, float("nan")), (10.0, 50.0, 2.5), (float("nan"), 50.0, 3)):
+        with pytest.raises(ParameterError):
+            RangingReceiver(blockages=(bad,))
     with pytest.raises(ParameterError):
         coupling_trial("ultra")
+    with pytest.raises(ParameterError):
+        coupling_trial("tight", seconds=float("nan"))
     lat, lon, h = math.radians(52.3), math.radians(4.8), 900.0
     tr, _, _ = steady_parallel(lat, lon, h, 100.0)(0.0)
     with pytest.raises(ParameterError):

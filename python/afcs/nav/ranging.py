@@ -157,12 +157,15 @@ class RangingReceiver:
         if not 0.1 <= rate_hz <= 20.0:
             raise ParameterError(f"ranging rate {rate_hz} Hz: outside 0.1-20 Hz")
         self.rate_hz = float(rate_hz)
-        self.blockages = tuple((float(a), float(b), int(n)) for a, b, n in blockages)
-        for a, b, n in self.blockages:
-            if not a < b:
-                raise ParameterError(f"blockage ({a}, {b}, {n}): its start must come before its end")
-            if n < 0:
-                raise ParameterError(f"blockage ({a}, {b}, {n}): a negative number of satellites")
+        self.blockages = []
+        for a, b, n in blockages:
+            a, b = float(a), float(b)
+            if not (math.isfinite(a) and math.isfinite(b) and a < b):
+                raise ParameterError(f"blockage ({a}, {b}, {n}): finite, its start before its end")
+            if not (isinstance(n, (int, np.integer)) or (isinstance(n, float) and n.is_integer())) or n < 0:
+                raise ParameterError(f"blockage ({a}, {b}, {n!r}): the satellites tracked, a whole number >= 0")
+            self.blockages.append((a, b, int(n)))
+        self.blockages = tuple(self.blockages)
         self.model = ClockModel.named(self.s.clock)
         self.rng = np.random.default_rng([int(seed), 5])
         self.clock = self.rng.normal(size=2) * [self.s.clock_bias, self.s.clock_drift]

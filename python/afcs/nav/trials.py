@@ -92,6 +92,8 @@ def coupling_trial(arch, seed=0, seconds=400.0, blockage=(100.0, 400.0, 3), imu=
     """
     if arch not in ("loose", "tight"):
         raise ParameterError(f"architecture {arch!r}: 'loose' or 'tight'")
+    if not (math.isfinite(seconds) and seconds > 0.0):
+        raise ParameterError(f"trial length {seconds!r} s: positive and finite")
     if not (imu_hz > 0.0 and float(imu_hz).is_integer()):
         raise ParameterError(f"IMU rate {imu_hz!r} Hz: a whole number of samples per second")
     r0 = ranging or RangingSettings()

@@ -162,6 +162,13 @@ class Scenario:
         params = self.resolve(**values)
         return self.simulate(params, progress=progress)
 
+    def refuse_unused(self, params, names, what):
+        """ParameterError if any of `names` is off its default: options that only apply under `what`
+        (e.g. ``"the navigation solution (-p nav=ins)"``) and would otherwise be silently ignored."""
+        given = [p.name for p in self.parameters if p.name in names and params[p.name] != p.default]
+        if given:
+            raise ParameterError(f"{', '.join(given)}: options of {what}")
+
     def simulate(self, params, progress=None):
         """Build, run and assess the experiment for resolved `params`."""
         raise TypeError(f"scenario {type(self).__name__} must define simulate()")
@@ -206,6 +213,20 @@ class Scenario:
                 "parameters": [p.to_dict() for p in self.parameters],
                 "criteria": [c.to_dict() for c in self.criteria(params)],
                 "figures": {n: self.figure_titles[n] for n in self.figure_names(params)}}
+
+
+def navigation_parameters(who):
+    """The parameters of scenarios whose laws can fly on the GNSS-aided INS (`who`: what flies on it):
+    ``nav`` (truth or ins) and the INS's options, :data:`NAV_ONLY`."""
+    return (Parameter("nav", "truth", f"what {who} flies on: truth, or ins (the GNSS-aided INS of afcs.nav: "
+                      "position, velocity, attitude and rates from the navigation solution)"),
+            Parameter("nav_imu", "tactical", "the INS's IMU grade: navigation, tactical or consumer"),
+            Parameter("nav_gnss", "m8", "the INS's GNSS receiver: m8 or sps"),
+            Parameter("nav_seed", 0, "seed of the IMU's and receiver's errors", "", 0, 2**31 - 1))
+
+
+#: The options of the navigation solution, refused on the truth (:meth:`Scenario.refuse_unused`).
+NAV_ONLY = ("nav_imu", "nav_gnss", "nav_seed")
 
 
 def figure_title(fig):

@@ -24,7 +24,7 @@ from ..nav.onboard import OnNavigation
 from ..sim import Event, Simulation
 from ..sim.coupled import CoupledSimulation
 from ..units import G0, KT
-from .base import Parameter, Scenario, ScenarioResult
+from .base import NAV_ONLY, Parameter, Scenario, ScenarioResult, navigation_parameters
 
 #: ADS-33E-PRF Table III (the chapter's Table 1): attitude change (deg) and
 #: acceleration (g) of Levels 1, 2 and 3 within the 3 s without recovery action.
@@ -74,11 +74,7 @@ class CableFailureScenario(Scenario):
         Parameter("control", "pid", "pid, or afcs: the longitudinal AFCS on from the start, "
                   "flying the pitch axis from 25 s, the other axes PID"),
         Parameter("altitude_m", 300.0, "height of the trim", "m", 50.0, 3000.0),
-        Parameter("nav", "truth", "what the PID pilot flies on: truth, or ins (the GNSS-aided INS of afcs.nav: "
-                  "position, velocity, attitude and rates from the navigation solution)"),
-        Parameter("nav_imu", "tactical", "the INS's IMU grade: navigation, tactical or consumer"),
-        Parameter("nav_gnss", "m8", "the INS's GNSS receiver: m8 or sps"),
-        Parameter("nav_seed", 0, "seed of the IMU's and receiver's errors", "", 0, 2**31 - 1),
+        *navigation_parameters("the PID pilot"),
     )
 
     def simulate(self, params, progress=None):
@@ -140,20 +136,16 @@ class CableFailureScenario(Scenario):
         sim = _as_sim(res, self.vehicle, pair.dt, marks)
         return ScenarioResult(self.name, params, sim, metrics, evaluate(self.criteria(params), metrics))
 
-    @staticmethod
-    def _navigator(params):
+    def _navigator(self, params):
         """The Navigator the pilot flies on with ``nav=ins`` (None on the truth); its options checked."""
         from ..nav.gnss import get_gnss
         from ..nav.imu import get_grade
         from ..nav.onboard import Navigator, NavSettings
 
-        given = [k for k in ("nav_imu", "nav_gnss", "nav_seed") if params[k] != dict(
-            (p.name, p.default) for p in CableFailureScenario.parameters)[k]]
         if params["nav"] not in ("truth", "ins"):
             raise ParameterError(f"nav {params['nav']!r}: truth or ins")
         if params["nav"] == "truth":
-            if given:
-                raise ParameterError(f"{', '.join(given)}: options of the navigation solution (-p nav=ins)")
+            self.refuse_unused(params, NAV_ONLY, "the navigation solution (-p nav=ins)")
             return None
         get_grade(params["nav_imu"])
         get_gnss(params["nav_gnss"])

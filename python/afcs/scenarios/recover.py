@@ -30,7 +30,7 @@ from ..sim import Event, Simulation
 from ..sim.conditions import Condition, LoadLimit
 from ..sim.simulation import SimResult
 from ..units import FT, KT, LB, LBF
-from .base import Parameter, Scenario, ScenarioResult
+from .base import NAV_ONLY, Parameter, Scenario, ScenarioResult, navigation_parameters
 
 COURSE = math.radians(267.0)
 START_ALONG, START_CROSS = 40000.0, 22000.0
@@ -217,8 +217,6 @@ class _Reached(Condition):
 #: (3: 1e-2, light; 4: 1e-3, moderate; 6: 1e-5, severe); JSBSim's milspec model blends between.
 TURBULENCE = {"none": None, "light": (15.0, 3), "moderate": (30.0, 4), "severe": (45.0, 6)}
 
-#: Parameters of the navigation solution (-p nav=ins).
-_NAV_ONLY = ("nav_imu", "nav_gnss", "nav_seed")
 
 #: Parameters only the fault-tolerant laws use.
 _FTC_ONLY = ("allocation", "identification", "seed", "sensor_noise", "sensor_bias", "sensor_delay", "sensors_lost",
@@ -274,11 +272,7 @@ class RecoverScenario(Scenario):
         Parameter("pilot_remnant", 0.0, "the pilot model's remnant, RMS share of each control's travel", "1",
                   0.0, 0.5),
         Parameter("pilot_seed", 0, "seed of the pilot model's remnant", "", 0, 2**31 - 1),
-        Parameter("nav", "truth", "what the baseline autopilot flies on: truth, or ins (the GNSS-aided INS of "
-                  "afcs.nav: position, velocity, attitude and rates from the navigation solution)"),
-        Parameter("nav_imu", "tactical", "the INS's IMU grade: navigation, tactical or consumer"),
-        Parameter("nav_gnss", "m8", "the INS's GNSS receiver: m8 or sps"),
-        Parameter("nav_seed", 0, "seed of the IMU's and receiver's errors", "", 0, 2**31 - 1),
+        *navigation_parameters("the law set"),
     )
 
     def simulate(self, params, progress=None):
@@ -291,22 +285,16 @@ class RecoverScenario(Scenario):
         if params["pilot"] not in ("none", "model"):
             raise ParameterError(f"pilot {params['pilot']!r}: none or model")
         if params["pilot"] == "none":
-            given = [p.name for p in self.parameters if p.name in PILOT_ONLY and params[p.name] != p.default]
-            if given:
-                raise ParameterError(f"{', '.join(given)}: options of the pilot model (-p pilot=model)")
+            self.refuse_unused(params, PILOT_ONLY, "the pilot model (-p pilot=model)")
         if params["nav"] not in ("truth", "ins"):
             raise ParameterError(f"nav {params['nav']!r}: truth or ins")
         if params["nav"] == "truth":
-            given = [p.name for p in self.parameters if p.name in _NAV_ONLY and params[p.name] != p.default]
-            if given:
-                raise ParameterError(f"{', '.join(given)}: options of the navigation solution (-p nav=ins)")
+            self.refuse_unused(params, NAV_ONLY, "the navigation solution (-p nav=ins)")
         if params["control"] == "baseline":
-            # the baseline laws fly on the truth with no allocation or identification: an option of
-            # the fault-tolerant laws given to them would be silently ignored
-            given = [p.name for p in self.parameters if p.name in _FTC_ONLY and params[p.name] != p.default]
-            if given:
-                raise ParameterError(f"{', '.join(given)}: options of the fault-tolerant laws "
-                                     f"(-p control=andi or indi), not of the baseline")
+            # the baseline laws fly with no allocation or identification: an option of the
+            # fault-tolerant laws given to them would be silently ignored
+            self.refuse_unused(params, _FTC_ONLY, "the fault-tolerant laws (-p control=andi or indi), not of "
+                                                  "the baseline")
         h0, flaps0 = START_HEIGHT, START_FLAPS
         model = load(self.vehicle)
         path = approach_path()
