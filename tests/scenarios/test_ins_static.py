@@ -104,7 +104,7 @@ def test_the_period_check_fails_for_a_wrong_radius_or_gravity(mutation, ratio, m
     gravity 4 % strong (what the accelerometers sense): the Schuler period moves by 2 %, and the check says so."""
     if mutation == "radius":
         monkeypatch.setattr(frames, "radii", _scaled(frames.radii, 1.04))
-        monkeypatch.setattr(strapdown, "radii", _scaled(strapdown.radii, 1.04))
+        monkeypatch.setattr(strapdown, "radii_of_curvature", _scaled(strapdown.radii_of_curvature, 1.04))
     else:
         monkeypatch.setattr(truth, "gravity_l", _scaled(truth.gravity_l, 1.04))
     r = get_scenario("ins-static").run(imu_hz=1, free_s=7200.0)
