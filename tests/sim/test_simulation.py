@@ -250,7 +250,8 @@ def test_the_generated_readers_and_writers_convert_as_the_bound_signals_do():
     left out): every signal of a vehicle, origin offsets included, reads as Simulation.get reads it, and a
     law's command lands on its property in the vehicle's units."""
     from afcs.scenarios.qballx4 import hover_simulation
-    from afcs.sim.simulation import _compiled_writer
+    from afcs.laws.base import Law
+    from afcs.sim.simulation import _Bound, _compiled_law_step
 
     sim, geo = hover_simulation(2.0)
     sim.run(0.5)                          # initialised, moved off the origin a little
@@ -258,6 +259,74 @@ def test_the_generated_readers_and_writers_convert_as_the_bound_signals_do():
     assert sim.reader(names)() == [sim.get(n) for n in names]
     scaled = [n for n in names if sim._bind(n).scale != 1.0]
     assert scaled, "no signal with a unit conversion to check"
-    b = sim._bind("pwm1")
-    _compiled_writer([("pwm1", b.set, 2.0, 0.5)])({"pwm1": 0.6})
+    pwm = _Bound("pwm1", sim._bind("pwm1").node, 2.0, 0.5)      # a command in scaled, offset units
+    seen = {}
+
+    class AsDict(Law):
+        measures, commands = ("phi", "z"), ("pwm1",)
+
+        def step(self, t, m):
+            seen["dict"] = m
+            return {"pwm1": 0.6}
+
+    class AsVector(AsDict):
+        def step_vector(self, t, v):
+            seen["vector"] = v
+            return (0.8,)
+
+    meas = [sim._bind("phi"), sim._bind("z")]
+    _compiled_law_step(AsDict(), False, meas, [pwm], None)(0.0)
     assert sim.fdm["fcs/rotor[1]/pwm-cmd"] == pytest.approx((0.6 - 0.5) / 2.0)
+    assert seen["dict"] == {"phi": sim.get("phi"), "z": sim.get("z")}
+    _compiled_law_step(AsVector(), True, meas, [pwm], None)(0.0)
+    assert sim.fdm["fcs/rotor[1]/pwm-cmd"] == pytest.approx((0.8 - 0.5) / 2.0)
+    assert seen["vector"] == [sim.get("phi"), sim.get("z")]
+
+
+def test_a_law_s_vector_step_stands_in_for_its_step_only_where_it_is_the_same_law():
+    """The Simulation calls step_vector in place of step only when the class that defines it defines or
+    inherits that step and the law has that class's measures, commands and logs: a subclass overriding step
+    alone (a gain-scheduled PID), a law whose step was replaced and one whose measures were extended keep
+    their own step."""
+    from afcs.laws import CascadedPID, Waypoints
+    from afcs.laws.gspid import GainScheduledPID
+    from afcs.scenarios.qballx4 import hover_simulation
+    from afcs.sim.simulation import _vector_step
+
+    sim, geo = hover_simulation()
+    ref = Waypoints([0.0, 1.0], [(0.0, 0.0, -1.0), (0.5, 0.0, -1.0)])
+    law = CascadedPID(geo, ref)
+    assert _vector_step(law)
+    assert "step_vector" not in GainScheduledPID.__dict__ and "step" in GainScheduledPID.__dict__
+
+    class Stepped(CascadedPID):
+        def step(self, t, m):
+            return super().step(t, m)
+
+    assert not _vector_step(Stepped(geo, ref))
+    extended = CascadedPID(geo, ref)
+    extended.measures = CascadedPID.measures + ("h",)
+    assert not _vector_step(extended)
+    patched = CascadedPID(geo, ref)
+    patched.step = lambda t, m: {}                 # replaced on the instance: obeyed
+    assert not _vector_step(patched)
+
+
+def test_the_vector_step_flies_the_run_the_dict_step_flies():
+    """A CascadedPID run through its vector step and the same law forced through its dict step (a subclass
+    overriding step) record the same run, bit for bit, law logs included."""
+    from afcs.laws import CascadedPID, Waypoints
+    from afcs.scenarios.qballx4 import hover_simulation
+
+    class Stepped(CascadedPID):
+        def step(self, t, m):
+            return super().step(t, m)
+
+    ref = Waypoints([0.0, 2.0, 4.0], [(0.0, 0.0, -1.0), (1.0, -0.5, -1.4), (0.2, 0.3, -1.0)])
+    runs = []
+    for cls in (CascadedPID, Stepped):
+        sim, geo = hover_simulation()
+        sim.add_law(cls(geo, ref))
+        runs.append(sim.run(5.0).timeseries)
+    assert runs[0]["x"].abs().max() > 0.5, "the reference did not move the vehicle"
+    assert runs[0].equals(runs[1])

@@ -16,8 +16,22 @@ import math
 from dataclasses import dataclass, field
 
 from ..validation import check_numbers
-from .base import Law
+from .base import Law, vector_step_of
 from .pid import PID, PIDGains
+from .references import Waypoints
+
+_KERNELS = None
+
+
+def _kernels():
+    """The compiled steps (afcs.laws.kernels), imported on first use: numba is not needed to list
+    the scenarios."""
+    global _KERNELS
+    if _KERNELS is None:
+        from . import kernels
+
+        _KERNELS = kernels
+    return _KERNELS
 
 
 @dataclass(frozen=True)
@@ -148,48 +162,84 @@ class CascadedPID(Law):
         self.rate_hz = self.settings.rate_hz
         self.heading = heading
         self._psi_ref = heading
+        self._effectiveness = 1.0
         self.reset(0.0, None)
 
-    #: Thrust effectiveness the mixing assumes (1 healthy): PWMs are the
-    #: healthy ones divided by it. A gain-scheduled law changes it.
-    effectiveness = 1.0
+    @property
+    def effectiveness(self):
+        """Thrust effectiveness the mixing assumes (1 healthy): PWMs are the healthy
+        ones divided by it. A gain-scheduled law changes it."""
+        return self._effectiveness
+
+    @effectiveness.setter
+    def effectiveness(self, value):
+        self._effectiveness = float(value)
+        self._par[_kernels().CPID_PARAMS.index("effectiveness")] = self._effectiveness
+
+    @property
+    def reference(self):
+        """The reference trajectory, ``reference(t) -> (pos, vel, acc)``."""
+        return self._reference
+
+    @reference.setter
+    def reference(self, ref):
+        self._reference = ref
+        # a Waypoints reference is evaluated inside the compiled step
+        self._waypoints = (ref.time_array, ref.point_array) if isinstance(ref, Waypoints) else None
+
+    def _params(self, settings):
+        """The compiled step's parameter vector (layout: afcs.laws.kernels.CPID_PARAMS)."""
+        import numpy as np
+
+        g = self.geometry
+        vals = [1.0 / settings.rate_hz]
+        for gains in (settings.horizontal, settings.vertical, settings.attitude, settings.yaw):
+            vals += [gains.kp, gains.ki, gains.kd, gains.i_limit / gains.ki if gains.ki else 0.0]
+        vals += [settings.max_tilt, self._psi_ref, self._effectiveness, g.mass, g.gravity, g.ixx, g.iyy, g.izz,
+                 g.arm, g.motor_gain, g.torque_ratio, g.pwm_max]
+        return np.array(vals, dtype=float)
 
     def use_gains(self, settings):
-        """Switch to the gains of `settings` (CascadedPIDSettings), keeping the integrators."""
-        for pid, gains in ((self._pn, settings.horizontal), (self._pe, settings.horizontal),
-                           (self._pd, settings.vertical), (self._roll, settings.attitude),
-                           (self._pitch, settings.attitude), (self._yaw, settings.yaw)):
-            pid.set_gains(gains)
-        self._tilt = settings.max_tilt
+        """Switch to the gains of `settings` (CascadedPIDSettings), keeping the integrators.
+
+        As :meth:`afcs.laws.PID.set_gains`: each integral is clamped to its new bound (its
+        share of the output rescales with the new ki). The step stays that of the law's rate.
+        """
+        par = self._params(settings)
+        par[0] = self._par[0]
+        self._par[:] = par
+        for k, base in enumerate((4, 4, 8, 12, 12, 16)):
+            m = par[base]
+            self._integral[k] = min(m, max(-m, self._integral[k]))
 
     def reset(self, t0, measurements):
-        s, dt = self.settings, 1.0 / self.settings.rate_hz
-        self._pn, self._pe = PID(s.horizontal, dt), PID(s.horizontal, dt)
-        self._pd = PID(s.vertical, dt)
-        self._roll, self._pitch = PID(s.attitude, dt), PID(s.attitude, dt)
-        self._yaw = PID(s.yaw, dt)
-        self._tilt = s.max_tilt
+        import numpy as np
+
         if measurements is not None and self.heading is None:
             self._psi_ref = measurements["psi"]
         elif self._psi_ref is None:
             self._psi_ref = 0.0
+        self._integral = np.zeros(6)
+        self._par = self._params(self.settings)
 
     def step(self, t, m):
-        g = self.geometry
-        (xr, yr, zr), (vxr, vyr, vzr), (axr, ayr, azr) = self.reference(t)
-        a_n = axr + self._pn(xr - m["x"], vxr - m["vn"])
-        a_e = ayr + self._pe(yr - m["y"], vyr - m["ve"])
-        a_d = azr + self._pd(zr - m["z"], vzr - m["vd"])
-        psi, phi, theta = m["psi"], m["phi"], m["theta"]
-        lift, phi_c, theta_c = thrust_and_attitude((a_n, a_e, a_d), psi, g.gravity, self._tilt)
-        thrust = g.tilted_thrust(lift, phi, theta)
-        d_psi = self._psi_ref - psi
-        e_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
-        u = g.mix(thrust, g.ixx * self._roll(phi_c - phi, -m["p"]),
-                  g.iyy * self._pitch(theta_c - theta, -m["q"]), g.izz * self._yaw(e_psi, -m["r"]))
-        u1, u2, u3, u4 = g.clip_pwm(u, self.effectiveness)
-        return {"pwm1": u1, "pwm2": u2, "pwm3": u3, "pwm4": u4, "x_ref": xr, "y_ref": yr,
-                "z_ref": zr, "phi_cmd": phi_c, "theta_cmd": theta_c}
+        out = CascadedPID.step_vector(self, t, [m[n] for n in CascadedPID.measures])
+        return dict(zip(CascadedPID.commands + CascadedPID.logs, out))
+
+    @vector_step_of(step)
+    def step_vector(self, t, v):
+        """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the commands
+        then the logs (:attr:`commands` + :attr:`logs` order) out. What a Simulation calls."""
+        x, y, z, vn, ve, vd, phi, theta, psi, p, q, r = v
+        k = _KERNELS or _kernels()
+        if self._waypoints is not None:
+            return k.cascaded_pid_waypoints(self._integral, self._par, self._waypoints[0], self._waypoints[1],
+                                            float(t), x, y, z, vn, ve, vd, phi, theta, psi, p, q, r)
+        (xr, yr, zr), (vxr, vyr, vzr), (axr, ayr, azr) = self._reference(t)
+        u1, u2, u3, u4, phi_c, theta_c = k.cascaded_pid(self._integral, self._par, xr, yr, zr, vxr, vyr, vzr,
+                                                        axr, ayr, azr, x, y, z, vn, ve, vd, phi, theta, psi,
+                                                        p, q, r)
+        return u1, u2, u3, u4, xr, yr, zr, phi_c, theta_c
 
 
 def thrust_and_attitude(accel, psi, gravity, max_tilt):

@@ -8,7 +8,6 @@ the acceleration forward.
 
 from __future__ import annotations
 
-import bisect
 import math
 from typing import NamedTuple
 
@@ -19,6 +18,19 @@ class ReferencePoint(NamedTuple):
     pos: tuple
     vel: tuple
     acc: tuple
+
+
+_minimum_jerk = None
+
+
+def _load_kernel():
+    """Import the compiled evaluation on first use (numba is not needed to list scenarios)."""
+    global _minimum_jerk
+    if _minimum_jerk is None:
+        from .kernels import minimum_jerk
+
+        _minimum_jerk = minimum_jerk
+    return _minimum_jerk
 
 
 class Waypoints:
@@ -48,6 +60,12 @@ class Waypoints:
             raise ValueError("each waypoint must have 3 coordinates")
         if any(b <= a for a, b in zip(self.times, self.times[1:])):
             raise ValueError("waypoint times must increase strictly")
+        import numpy as np
+
+        _load_kernel()
+        # the arrays the compiled evaluation reads (a law may evaluate them in its own kernel)
+        self.time_array = np.array(self.times)
+        self.point_array = np.array(self.points).reshape(len(self.points), 3)
 
     @property
     def t_end(self):
@@ -56,25 +74,8 @@ class Waypoints:
 
     def __call__(self, t):
         """Return the :class:`ReferencePoint` at time `t` (s)."""
-        ts, ps = self.times, self.points
-        if t <= ts[0]:
-            return ReferencePoint(ps[0], (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
-        if t >= ts[-1]:
-            return ReferencePoint(ps[-1], (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
-        i = bisect.bisect_right(ts, t) - 1
-        T = ts[i + 1] - ts[i]
-        s = (t - ts[i]) / T
-        s2, s3 = s * s, s * s * s
-        f = 10 * s3 - 15 * s3 * s + 6 * s3 * s2
-        df = (30 * s2 - 60 * s3 + 30 * s2 * s2) / T
-        ddf = (60 * s - 180 * s2 + 120 * s3) / (T * T)
-        a, b = ps[i], ps[i + 1]
-        d = (b[0] - a[0], b[1] - a[1], b[2] - a[2])
-        return ReferencePoint(
-            (a[0] + f * d[0], a[1] + f * d[1], a[2] + f * d[2]),
-            (df * d[0], df * d[1], df * d[2]),
-            (ddf * d[0], ddf * d[1], ddf * d[2]),
-        )
+        v = (_minimum_jerk or _load_kernel())(self.time_array, self.point_array, float(t))
+        return ReferencePoint(v[0:3], v[3:6], v[6:9])
 
 
 class Circle:

@@ -95,30 +95,88 @@ def _compiled_list(items):
     return eval("lambda: [" + ", ".join(_si_terms(items, ns)) + "]", ns)  # noqa: S307 (our own source)
 
 
-def _compiled_dict(names, items):
-    """A function of no arguments returning ``{name: g() * s + o, ...}``."""
-    ns = {}
-    body = ", ".join(f"{n!r}: {t}" for n, t in zip(names, _si_terms(items, ns)))
-    return eval("lambda: {" + body + "}", ns)  # noqa: S307 (our own source)
+def _vector_step(law):
+    """Whether the Simulation may call ``law.step_vector`` in place of ``law.step``.
+
+    Yes when its class marks it as its step on sequences (:func:`afcs.laws.base.vector_step_of`),
+    the law's ``step`` is still that one (not replaced by a subclass, on the class or on the
+    instance) and its measures, commands and logs are the class's (not extended per instance).
+    """
+    cls = type(law)
+    vec = getattr(cls, "step_vector", None)
+    if vec is None or "step" in vars(law) or getattr(vec, "stands_for", None) is not getattr(cls, "step", None):
+        return False
+    owner = next(c for c in cls.__mro__ if "step_vector" in c.__dict__)
+    return all(tuple(getattr(law, a)) == tuple(getattr(owner, a)) for a in ("measures", "commands", "logs"))
 
 
-def _compiled_writer(cmds):
-    """A function of a law's result dict writing each command ``(value - offset) / scale`` to its node."""
-    ns = {}
-    lines = ["def write(res):"]
-    for n, w, scale, offset in cmds:
-        name = f"w{len(ns)}"
-        ns[name] = w
-        v = f"res[{n!r}]"
-        if offset != 0.0:
-            v = f"({v} - {_constant(offset, ns)})"
-        if scale != 1.0:
-            v = f"{v} / {_constant(scale, ns)}"
-        lines.append(f"    {name}({v})")
-    if len(lines) == 1:
-        lines.append("    pass")
+def _compiled_law_step(law, vector, meas, cmds, sensors):
+    """A function of `t` that steps `law` on its measurements and writes its commands; returns its result.
+
+    The law's measurements are read, and its commands written, through generated expressions
+    (:func:`_si_terms`); a law with a vector step gets a list and returns a sequence, any other a
+    dict in and a dict out.
+    """
+    ns = {"law": law, "AfcsError": AfcsError, "name": type(law).__name__}
+    items = [(b.get, b.scale, b.offset) for b in meas]
+    terms = _si_terms(items, ns)
+    names = tuple(b.name for b in meas)
+    if sensors is not None:
+        ns["measure"], ns["names"] = sensors.measure, names
+        arg = "[" + ", ".join(terms) + "]"
+        arg = f"measure({arg})" if vector else f"dict(zip(names, measure({arg})))"
+    else:
+        arg = ("[" + ", ".join(terms) + "]") if vector else ("{" + ", ".join(
+            f"{n!r}: {t}" for n, t in zip(names, terms)) + "}")
+    ns["step"] = law.step_vector if vector else law.step
+    lines = ["def law_step(t):", f"    res = step(t, {arg})", "    try:"]
+    for i, b in enumerate(cmds):
+        w = f"w{len(ns)}"
+        ns[w] = b.set
+        v = f"res[{i}]" if vector else f"res[{b.name!r}]"
+        if b.offset != 0.0:
+            v = f"({v} - {_constant(b.offset, ns)})"
+        if b.scale != 1.0:
+            v = f"{v} / {_constant(b.scale, ns)}"
+        lines.append(f"        {w}({v})")
+    lines += ["        return res",
+              "    except KeyError as exc:",
+              "        raise AfcsError(f'law {name} did not return command {exc}') from None",
+              "    except IndexError:",
+              "        raise AfcsError(f'law {name} returned {len(res)} values, not its commands and logs') from None",
+              "    except TypeError:",
+              "        raise AfcsError(f'law {name} returned {res!r}, not a dict') from None"]
     exec("\n".join(lines), ns)  # noqa: S102 (our own source)
-    return ns["write"]
+    return ns["law_step"]
+
+
+def _compiled_advance(run, watch):
+    """A function ``advance(n)`` stepping JSBSim `n` times, watching each step's signals.
+
+    It returns 0 after `n` steps inside every envelope, or the number of steps done when a watched
+    signal (getter, scale, offset, low, high) left its open interval (low < value < high), which is
+    checked as a generated expression (an infinite bound left out).
+    """
+    ns = {"run": run}
+    tests = []
+    for g, scale, offset, lo, hi in watch:
+        term = _si_terms([(g, scale, offset)], ns)[0]
+        if lo == -math.inf and hi == math.inf:
+            tests.append(f"not {_constant(lo, ns)} < {term} < {_constant(hi, ns)}")
+        elif hi == math.inf:
+            tests.append(f"not {_constant(lo, ns)} < {term}")   # a NaN is outside too
+        elif lo == -math.inf:
+            tests.append(f"not {term} < {_constant(hi, ns)}")
+        else:
+            tests.append(f"not {_constant(lo, ns)} < {term} < {_constant(hi, ns)}")
+    if not tests:
+        src = "def advance(n):\n    for _ in repeat(None, n):\n        run()\n    return 0"
+        ns["repeat"] = repeat
+    else:
+        src = ("def advance(n):\n    for i in range(n):\n        run()\n"
+               f"        if {' or '.join(tests)}:\n            return i + 1\n    return 0")
+    exec(src, ns)  # noqa: S102 (our own source)
+    return ns["advance"]
 
 
 class Simulation:
@@ -580,22 +638,23 @@ class Simulation:
         t0 = f.get_sim_time()
         n_steps = int(round(duration / self.dt))
         rows = []
-        law_out = [dict() for _ in self._laws]
         events = list(self._events)
         applied = []
         conds = list(self._conditions)
         cond_cols = sorted({(n, rec["index"][n]) for c in conds for n in c.signals})
-        laws = []
+        laws, law_out, log_terms = [], [], []
         for i, (law, div, meas, cmds, sensors) in enumerate(self._laws):
-            items = [(b.get, b.scale, b.offset) for b in meas]
-            names = tuple(b.name for b in meas)
-            read = _compiled_dict(names, items) if sensors is None else _compiled_list(items)
-            laws.append((i, law, div, read, _compiled_writer([(b.name, b.set, b.scale, b.offset) for b in cmds]),
-                         sensors, names))
+            vector = _vector_step(law)
+            laws.append((div, _compiled_law_step(law, vector, meas, cmds, sensors)))
+            n_cmd = len(law.commands)
+            law_out.append(tuple([math.nan] * (n_cmd + len(law.logs))) if vector else {})
+            log_terms += [f"out[{i}][{n_cmd + tuple(law.logs).index(key)}]" if vector
+                          else f"out[{i}].get({key!r}, nan)" for _, li, key in rec["logs"] if li == i]
         getters = rec["getters"]
         record = _compiled_list(getters)
-        log_cols = [(li, key) for _, li, key in rec["logs"]]
+        logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
         watch, watched = self._watch(conds)
+        advance = _compiled_advance(run, watch)
         base = math.gcd(rec_div, *[div for _, div, _, _, _ in self._laws])
         prog_every = max(base, (n_steps // 100) // base * base)
         dt = self.dt
@@ -610,23 +669,15 @@ class Simulation:
                     for key, val in ev.set.items():
                         self.set(key, val)
                     applied.append(ev)
-                for li, law, div, read, write, sensors, names in laws:
+                li = 0
+                for div, law_step in laws:
                     if k % div == 0:
-                        if sensors is None:
-                            res = law.step(t, read())
-                        else:
-                            res = law.step(t, dict(zip(names, sensors.measure(read()))))
-                        try:
-                            write(res)
-                        except KeyError as exc:
-                            raise AfcsError(f"law {type(law).__name__} did not return command {exc}") from None
-                        except TypeError:
-                            raise AfcsError(f"law {type(law).__name__} returned {res!r}, not a dict") from None
-                        law_out[li] = res
+                        law_out[li] = law_step(t)
+                    li += 1
                 if k % rec_div == 0 or k == n_steps:
                     row = [t]
                     row += record()
-                    row += [law_out[li].get(key, math.nan) for li, key in log_cols]
+                    row += logged(law_out)
                     rows.append(row)
                     values = {n: row[j] for n, j in cond_cols}
                     for cond in conds:
@@ -644,33 +695,24 @@ class Simulation:
                     k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
                     if k < k_ev < k_next:
                         k_next = k_ev
-                if not watch:
-                    for _ in repeat(None, k_next - k):
-                        run()
-                else:
-                    stop = None
-                    for kk in range(k + 1, k_next + 1):
-                        run()
-                        for g, s, o, lo, hi in watch:
-                            if not lo < g() * s + o < hi:
-                                break
-                        else:
-                            continue
-                        # a watched signal left its envelope between samples: check there (reading
-                        # only the conditions' signals: on the ground this happens at every step)
-                        tt = t0 + kk * dt
-                        values = {n: getters[j - 1][0]() * getters[j - 1][1] + getters[j - 1][2]
-                                  for n, j in cond_cols}
-                        stop = next((m for m in (c.check(tt, values) for c in watched) if m), None)
-                        if stop:
-                            row = [tt] + record()
-                            rows.append(row + [law_out[li].get(key, math.nan) for li, key in log_cols])
-                            k_next, t = kk, tt
-                            break
-                    if stop:
-                        reason = stop
-                        k = k_next
+                kk, stop = k, None
+                while kk < k_next:
+                    done = advance(k_next - kk)
+                    if not done:
                         break
+                    # a watched signal left its envelope between samples: check there (reading
+                    # only the conditions' signals: on the ground this happens at every step)
+                    kk += done
+                    tt = t0 + kk * dt
+                    values = {n: getters[j - 1][0]() * getters[j - 1][1] + getters[j - 1][2]
+                              for n, j in cond_cols}
+                    stop = next((m for m in (c.check(tt, values) for c in watched) if m), None)
+                    if stop:
+                        rows.append([tt] + record() + logged(law_out))
+                        break
+                if stop:
+                    reason, k, t = stop, kk, tt
+                    break
                 if progress is not None and k_next // prog_every != k // prog_every:
                     progress(k_next * dt, duration)
                 k = k_next
