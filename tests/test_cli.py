@@ -89,8 +89,11 @@ def test_bench_json():
     assert data["ratio"] == pytest.approx(data["closed_loop_steps_per_s"] / data["raw_steps_per_s"])
     assert data["stream_ratio"] == pytest.approx(data["streamed_steps_per_s"] / data["closed_loop_steps_per_s"])
     assert data["no_law_ratio"] == pytest.approx(data["no_law_steps_per_s"] / data["raw_steps_per_s"])
-    # the NMPC's step times in the loop (10 Hz: 20 steps in 2 s) and a fresh afcs list's start
-    assert data["nmpc_rate_hz"] == 10.0
+    # the NMPC's step times in the loop (its default rate: the real-time iteration's 50 Hz) and a fresh
+    # afcs list's start
+    from afcs.laws.mpc import MPCSettings
+
+    assert data["nmpc_rate_hz"] == MPCSettings().rate_hz == 50.0
     assert 0 < data["nmpc_median_ms"] <= data["nmpc_p95_ms"] <= data["nmpc_max_ms"]
     assert data["cli_start_s"] > 0 and "scenarios" not in data
 

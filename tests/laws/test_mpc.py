@@ -117,3 +117,96 @@ def test_a_collective_loss_leaves_the_offset_in_height_only(model):
 def test_alpha_parameter_is_checked():
     with pytest.raises(ParameterError, match="four"):
         get_scenario("qballx4-mpc-fault").run(alpha="0.9,0.7")
+
+
+def test_compiled_stages_are_the_interpreted_ones(model, monkeypatch, tmp_path):
+    """The C-compiled stage and its Jacobians give the interpreted SX functions' numbers; with no compiler
+    found the stages fall back to the interpreted functions, and those also match a finite difference."""
+    import afcs.laws.mpc as mpc
+
+    frame = LocalFrame(LAB_LAT, LAB_LON)
+    hp = 1.4 * 9.806 / (4 * 120)
+    x = local_state(model, dict(x=0.3, y=-0.2, h=2, u=0.4, v=-0.1, w=0.05, phi=0.1, theta=-0.05, psi=0.3, p=0.2,
+                                q=-0.1, r=0.05), [hp] * 4)
+    u, a = hp * np.array([1.1, 0.9, 1.05, 0.95]), np.array([0.9, 0.7, 0.8, 1.0])
+    monkeypatch.setattr(mpc, "_STAGES", {})
+    monkeypatch.setattr(mpc, "find_compiler", lambda: None)
+    f_mpc, f_mhe, compiled = mpc.stages(model, frame)
+    assert not compiled
+    ref = [np.array(v) for v in f_mpc(x, u, a, 0.1)] + [np.array(f_mhe(x, u, a, 0.1)[2])]
+    # the interpreted Jacobian against central differences of x_next in u (not the north and east rows:
+    # through the geodetic latitude and longitude a small step there is lost to rounding)
+    e = 1e-4 * hp
+    fd = np.column_stack([(np.array(f_mpc(x, u + e * np.eye(4)[k], a, 0.1)[0]) -
+                           np.array(f_mpc(x, u - e * np.eye(4)[k], a, 0.1)[0])).ravel() / (2 * e) for k in range(4)])
+    rows = [k for k in range(len(model.states)) if model.states[k] not in ("lat", "lon")]
+    assert np.allclose(ref[2][rows], fd[rows], rtol=1e-5, atol=1e-6 * np.abs(fd).max())
+    assert np.abs(ref[2]).max() > 1.0                                     # the PWMs move the state
+    if mpc.shutil.which("gcc") is None and mpc.shutil.which("cc") is None:
+        return                                                            # nothing to compare with
+    monkeypatch.undo()
+    monkeypatch.setattr(mpc, "_STAGES", {})
+    monkeypatch.setenv("AFCS_CACHE", str(tmp_path))
+    c_mpc, c_mhe, compiled = mpc.stages(model, frame)
+    assert compiled and list(tmp_path.glob("casadi/*.so"))
+    got = [np.array(v) for v in c_mpc(x, u, a, 0.1)] + [np.array(c_mhe(x, u, a, 0.1)[2])]
+    for g, r in zip(got, ref):
+        assert np.allclose(g, r, rtol=1e-12, atol=1e-12 * (1 + np.abs(r).max()))
+
+
+def test_interpreted_fallback_flies_the_law(model, monkeypatch):
+    """With no compiler the real-time law runs on the interpreted stages and still climbs from the floor
+    toward (2, 3, 4) m inside its tilt bound: 3 s of the book case at 50 Hz."""
+    import afcs.laws.mpc as mpc
+    from afcs.laws.mpc import NonlinearMPC
+    from afcs.scenarios.qballx4 import qballx4_geometry
+    from afcs.sim import Simulation
+
+    monkeypatch.setattr(mpc, "_STAGES", {})
+    monkeypatch.setattr(mpc, "find_compiler", lambda: None)
+    sim = Simulation("QballX4", dt=1.0 / 400.0)
+    sim.set_initial(lat=LAB_LAT, lon=LAB_LON)
+    geo = qballx4_geometry(sim, 4.0)
+    law = NonlinearMPC(model, geo, (2.0, 3.0, 4.0, sim.get("psi")), LocalFrame(LAB_LAT, LAB_LON))
+    assert not law.compiled and law.settings.solver == "rti" and law.rate_hz == 50.0
+    sim.add_law(law)
+    df = sim.run(3.0).timeseries
+    assert (df["mpc_ok"] == 1.0).all()
+    assert df["h"].iloc[-1] > 1.5 and df["x"].iloc[-1] > 0.2 and df["y"].iloc[-1] > 0.3
+    assert np.abs(df[["phi", "theta"]].to_numpy()).max() < 0.3 + 0.02
+
+
+def test_rti_and_ipopt_agree_on_the_first_move(model):
+    """From the same state on the floor, the real-time iteration's cold start (iterated to convergence)
+    and IPOPT with the exact Hessian find the same optimal first PWMs, on the same 0.1 s grid."""
+    from afcs.laws.mpc import MPCSettings, NonlinearMPC
+    from afcs.scenarios.qballx4 import qballx4_geometry
+    from afcs.sim import Simulation
+
+    sim = Simulation("QballX4", dt=1.0 / 400.0)
+    sim.set_initial(lat=LAB_LAT, lon=LAB_LON)
+    geo = qballx4_geometry(sim, 4.0)
+    m = dict(x=0.0, y=0.0, h=1.0, u=0, v=0, w=0, phi=0, theta=0, psi=0.0, p=0, q=0, r=0)
+    out = {}
+    for name, s in (("rti", MPCSettings(rate_hz=10.0, first_iterations=30)), ("ipopt", MPCSettings.ipopt())):
+        law = NonlinearMPC(model, geo, (2.0, 3.0, 4.0, 0.0), LocalFrame(LAB_LAT, LAB_LON), s)
+        res = law.step(0.0, m)
+        assert res["mpc_ok"] == 1.0
+        out[name] = np.array([res[f"pwm{i}"] for i in range(1, 5)])
+    assert np.abs(out["rti"] - geo.hover_pwm).max() > 0.02 * geo.hover_pwm      # it does move
+    assert np.allclose(out["rti"], out["ipopt"], rtol=2e-3)
+
+
+def test_settings_are_checked():
+    from afcs.laws.mpc import MPCSettings
+
+    with pytest.raises(ParameterError, match="solver"):
+        MPCSettings(solver="newton")
+    with pytest.raises(ParameterError, match="qp_solver"):
+        MPCSettings(qp_solver="nope")
+    with pytest.raises(ParameterError, match="interval"):
+        MPCSettings(interval=-0.1)
+    with pytest.raises(ParameterError, match="interval"):
+        MovingHorizonEstimator(load("QballX4", bare=True), 0.03, LocalFrame(LAB_LAT, LAB_LON))
+    with pytest.raises(ParameterError, match="solver"):
+        get_scenario("qballx4-mpc-fault").run(solver="newton")

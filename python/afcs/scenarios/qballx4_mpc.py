@@ -40,6 +40,8 @@ class MPCFaultScenario(Scenario):
         Parameter("east", 3.0, "y^d", "m", -10.0, 10.0),
         Parameter("height", 4.0, "hover height, z^d", "m", 1.0, 10.0),
         Parameter("duration", 20.0, "length of each run", "s", 8.0, 60.0),
+        Parameter("solver", "rti", "NMPC: rti (real-time iteration at 50 Hz, the default) or ipopt (solved to "
+                  "convergence at 10 Hz, the book's formulation as first built)"),
         RATES[1],
     )
     #: Reached: within this distance of the set point at the end (ours).
@@ -50,11 +52,14 @@ class MPCFaultScenario(Scenario):
     ALPHA_TIME_S = 1.5
 
     def simulate(self, params, progress=None):
-        from ..laws.mpc import LocalFrame, MovingHorizonEstimator, NonlinearMPC
+        from ..laws.mpc import LocalFrame, MovingHorizonEstimator, MPCSettings, NonlinearMPC
         from ..model import load
         from ..sim.simulation import Simulation
 
         alpha = _alpha(params["alpha"])
+        if params["solver"] not in MPCSettings.SOLVERS:
+            raise ParameterError(f"solver {params['solver']!r}: one of {', '.join(MPCSettings.SOLVERS)}")
+        settings = MPCSettings.ipopt() if params["solver"] == "ipopt" else MPCSettings()
         tf = params["fault_time"]
         model = load("QballX4", bare=True)
         target = (params["north"], params["east"], params["height"])
@@ -65,7 +70,7 @@ class MPCFaultScenario(Scenario):
             sim.set_initial(lat=LAB_LAT, lon=LAB_LON)          # on the floor, as in the chapter
             geo = qballx4_geometry(sim, params["height"])
             frame = LocalFrame(LAB_LAT, LAB_LON)
-            law = NonlinearMPC(model, geo, (*target, sim.get("psi")), frame)
+            law = NonlinearMPC(model, geo, (*target, sim.get("psi")), frame, settings)
             if estimate:
                 law.estimator = MovingHorizonEstimator(model, law.dt, frame)
             sim.add_law(law)
@@ -80,7 +85,7 @@ class MPCFaultScenario(Scenario):
             metrics[f"{name}.final_error_m"] = float(err.iloc[-1])
             metrics[f"{name}.max_late_error_m"] = float(err[late].max())
             metrics[f"{name}.final_speed_m_s"] = float(np.sqrt(df["vn"] ** 2 + df["ve"] ** 2 + df["vd"] ** 2).iloc[-1])
-            metrics[f"{name}.solved_share"] = float(df["mpc_ok"].mean())
+            metrics[f"{name}.solved_share"] = float(df["mpc_ok"].mean())      # QP or IPOPT successes
             metrics[f"{name}.completed"] = 1.0 if res.completed else 0.0
             if estimate:
                 est = np.array(law.estimator.history)
