@@ -43,6 +43,16 @@ class Condition(ABC):
         """
         return None
 
+    def sample_envelope(self):
+        """Where the condition cannot fire on a recorded sample: signal -> open interval, SI.
+
+        The run calls :meth:`check` on a sample only when a signal lies outside
+        (a generated comparison on the row costs less than building the values
+        and calling every check). Default: :meth:`envelope`; None: checked on
+        every sample.
+        """
+        return self.envelope()
+
 
 @dataclass
 class NotANumber(Condition):
@@ -57,6 +67,10 @@ class NotANumber(Condition):
             if not math.isfinite(v):
                 return f"nan: {k} = {v} at t = {t:.3f} s"
         return None
+
+    def sample_envelope(self):
+        # (-inf, inf) open: a NaN or an infinity lies outside; not watched between samples
+        return dict.fromkeys(self.signals, (-math.inf, math.inf))
 
 
 @dataclass

@@ -150,6 +150,35 @@ def _compiled_law_step(law, vector, meas, cmds, sensors):
     return ns["law_step"]
 
 
+def _inside(term, lo, hi, ns):
+    """Source testing ``lo < term < hi`` (an infinite bound left out, but a NaN still outside)."""
+    if lo == -math.inf and hi == math.inf:
+        return f"{_constant(lo, ns)} < {term} < {_constant(hi, ns)}"
+    if hi == math.inf:
+        return f"{_constant(lo, ns)} < {term}"
+    if lo == -math.inf:
+        return f"{term} < {_constant(hi, ns)}"
+    return f"{_constant(lo, ns)} < {term} < {_constant(hi, ns)}"
+
+
+def _compiled_quiet(conds, index):
+    """``(quiet, always)``: ``quiet(row)`` is true while every recorded signal of the conditions with a
+    sample envelope lies inside it (none of them can fire on that row); `always` lists the conditions
+    without one, which are checked on every row."""
+    bounds, always = {}, []
+    for cond in conds:
+        env = cond.sample_envelope()
+        if not env:
+            always.append(cond)
+            continue
+        for name, (lo, hi) in env.items():
+            a, b = bounds.get(name, (-math.inf, math.inf))
+            bounds[name] = (max(a, lo), min(b, hi))
+    ns = {}
+    tests = [_inside(f"row[{index[n]}]", lo, hi, ns) for n, (lo, hi) in bounds.items()]
+    return eval("lambda row: " + (" and ".join(tests) or "True"), ns), always  # noqa: S307 (our own source)
+
+
 def _compiled_advance(run, watch):
     """A function ``advance(n)`` stepping JSBSim `n` times, watching each step's signals.
 
@@ -160,15 +189,7 @@ def _compiled_advance(run, watch):
     ns = {"run": run}
     tests = []
     for g, scale, offset, lo, hi in watch:
-        term = _si_terms([(g, scale, offset)], ns)[0]
-        if lo == -math.inf and hi == math.inf:
-            tests.append(f"not {_constant(lo, ns)} < {term} < {_constant(hi, ns)}")
-        elif hi == math.inf:
-            tests.append(f"not {_constant(lo, ns)} < {term}")   # a NaN is outside too
-        elif lo == -math.inf:
-            tests.append(f"not {term} < {_constant(hi, ns)}")
-        else:
-            tests.append(f"not {_constant(lo, ns)} < {term} < {_constant(hi, ns)}")
+        tests.append("not " + _inside(_si_terms([(g, scale, offset)], ns)[0], lo, hi, ns))
     if not tests:
         src = "def advance(n):\n    for _ in repeat(None, n):\n        run()\n    return 0"
         ns["repeat"] = repeat
@@ -655,6 +676,7 @@ class Simulation:
         logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
         watch, watched = self._watch(conds)
         advance = _compiled_advance(run, watch)
+        quiet, always = _compiled_quiet(conds, rec["index"])
         base = math.gcd(rec_div, *[div for _, div, _, _, _ in self._laws])
         prog_every = max(base, (n_steps // 100) // base * base)
         dt = self.dt
@@ -679,14 +701,16 @@ class Simulation:
                     row += record()
                     row += logged(law_out)
                     rows.append(row)
-                    values = {n: row[j] for n, j in cond_cols}
-                    for cond in conds:
-                        msg = cond.check(t, values)
-                        if msg:
-                            reason = msg
+                    checked = always if quiet(row) else conds
+                    if checked:
+                        values = {n: row[j] for n, j in cond_cols}
+                        for cond in checked:
+                            msg = cond.check(t, values)
+                            if msg:
+                                reason = msg
+                                break
+                        if reason != "completed":
                             break
-                    if reason != "completed":
-                        break
                 if k == n_steps:
                     break
                 # JSBSim steps up to the next instant something happens
