@@ -6,7 +6,11 @@
   role="flight-control" marks it as an on-board law: the CasADi back end
   leaves it out of a bare-airframe model (afcs.model.load(..., bare=True)).
   Engage with ap/qballx4/engage = 1; it then drives the four PWM commands
-  (systems/QballX4-motors.xml selects it as the command source). Inputs:
+  (systems/QballX4-motors.xml selects it as the command source). Its
+  channels run only while engaged (execute=), so a run that flies a law of
+  its own does not pay for them: they were 3 of the 13 us of a JSBSim step
+  when they ran always. The CasADi back end leaves them out likewise (the
+  compiled model is the vehicle as loaded, disengaged). Inputs:
     ap/qballx4/altitude-setpoint-m   height of the centre of mass above ground
     ap/qballx4/phi-setpoint-rad, theta-setpoint-rad, psi-setpoint-rad
   The altitude setpoint is rate limited to 0.5 m/s, which makes a step a
@@ -40,7 +44,7 @@
   <property value="6">ap/qballx4/yaw-kd</property>
   <property value="4">ap/qballx4/yaw-ki</property>
 
-  <channel name="stabiliser state">
+  <channel name="stabiliser state" execute="ap/qballx4/engage">
     <fcs_function name="integrator-hold">
       <function> <lt> <property>ap/qballx4/engage</property> <value>0.5</value> </lt> </function>
       <output>ap/qballx4/integrator-hold</output>
@@ -52,7 +56,7 @@
     </actuator>
   </channel>
 
-  <channel name="altitude hold">
+  <channel name="altitude hold" execute="ap/qballx4/engage">
     <fcs_function name="altitude-error">
       <function>
         <difference>
@@ -118,7 +122,7 @@
     </fcs_function>
   </channel>
 
-  <channel name="attitude hold">
+  <channel name="attitude hold" execute="ap/qballx4/engage">
     <fcs_function name="phi-error">
       <function> <difference> <property>ap/qballx4/phi-setpoint-rad</property> <property>attitude/phi-rad</property> </difference> </function>
       <output>ap/qballx4/phi-error-rad</output>
@@ -194,7 +198,7 @@
        yaw c(T3+T4-T1-T2), c = K_psi/K), the arm L read from the front
        rotor's location (-location-x-in of rotor2, in inches: 2L = -0.0508 x it),
        then u_i = T_i / K. -->
-  <channel name="mixer">
+  <channel name="mixer" execute="ap/qballx4/engage">
     <fcs_function name="mixer-collective">
       <function> <quotient> <property>ap/qballx4/thrust-total-N</property> <value>4</value> </quotient> </function>
       <output>ap/qballx4/mixer/collective-N</output>

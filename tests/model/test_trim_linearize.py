@@ -194,9 +194,24 @@ def test_faults_can_be_linear_model_inputs():
     assert np.asarray(sys.A)[p_row, lag4] < 0
 
 
-def test_bare_model_leaves_out_the_stabiliser():
-    full, bare = load("QballX4"), load("QballX4", bare=True)
-    assert any(s.startswith("ap/") for s in full.states)
-    assert not any(s.startswith("ap/") for s in bare.states)
-    r = trim(bare, hover=True, altitude=1.0)
+def test_bare_model_leaves_out_the_flight_control_systems():
+    """bare=True leaves out the systems marked flight-control (the CH-47's AFCS and its states)."""
+    full, bare = load("CH47"), load("CH47", bare=True)
+    assert any(s.startswith("fcs/ch47/afcs/") for s in full.states)
+    assert not any(s.startswith("fcs/ch47/afcs/") for s in bare.states)
+    r = trim(load("QballX4", bare=True), hover=True, altitude=1.0)
     assert len(linearize(r).state_labels) == 16
+
+
+def test_a_channel_off_until_engaged_is_left_out_and_its_switch_is_no_parameter():
+    """The Qball-X4 stabiliser's channels run only while ap/qballx4/engage is set (execute=): the compiled
+    model, the vehicle as loaded, has none of its states, says why, and does not offer the switch as an input
+    (engaging it there would engage nothing)."""
+    from afcs.errors import UnknownNameError
+
+    full = load("QballX4")
+    assert not any(s.startswith("ap/") for s in full.states)
+    assert sum("off until ap/qballx4/engage" in e for e in full.excluded) == 4
+    assert "ap/qballx4/engage" not in full.params
+    with pytest.raises(UnknownNameError):
+        load("QballX4", inputs=("ap/qballx4/engage",))

@@ -416,6 +416,8 @@ class Compiler:
             return
         for c in node:
             if c.tag == "channel":
+                if self._channel_off(c):
+                    continue
                 for comp in c:
                     self._component(comp)
             elif c.tag in ("property", "documentation", "description"):
@@ -424,6 +426,37 @@ class Compiler:
                 self._named_function(c)
             else:
                 raise CompileError(f"system element <{c.tag}> is not supported", c)
+
+    def _channel_off(self, channel):
+        """Whether a channel is switched off as the model loads, and so left out.
+
+        A channel with ``execute="PROP"`` runs only while PROP is non-zero: an
+        on-board law engaged from outside. Declared 0, the compiled model is
+        the vehicle as loaded, without it, and PROP is the constant 0 there. A channel that runs at its own
+        ``execrate`` is a sampled law, which the continuous-time model cannot
+        represent: it must be switched off that way.
+        """
+        prop = channel.get("execute")
+        if prop:
+            default = self.declared.get(normalize_property(prop), (None,))[0]
+            if default is None:
+                raise CompileError(f"channel {channel.get('name')!r}: its execute property {prop!r} "
+                                   "must be declared in a <property>", channel)
+            if default == 0:
+                self.excluded.append(f"channel {channel.get('name')!r} ({channel.file}): off until "
+                                     f"{prop} is set")
+                # the switch is part of the model as compiled, not a parameter: engaging the channel
+                # on the compiled model would engage nothing
+                name = normalize_property(prop)
+                if name not in self.defs:
+                    self.define(name, lambda: ca.SX(0.0), channel)
+                return True
+        rate = channel.get("execrate")
+        if rate not in (None, "", "1"):
+            raise CompileError(f"channel {channel.get('name')!r} runs at execrate {rate}: a sampled law the "
+                               "continuous-time model cannot hold; give it an execute property declared 0",
+                               channel)
+        return False
 
     def _named_function(self, node):
         if not node.get("name"):
