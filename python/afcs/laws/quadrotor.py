@@ -230,15 +230,13 @@ class CascadedPID(Law):
     def step_vector(self, t, v):
         """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the commands
         then the logs (:attr:`commands` + :attr:`logs` order) out. What a Simulation calls."""
-        x, y, z, vn, ve, vd, phi, theta, psi, p, q, r = v
         k = _KERNELS or _kernels()
-        if self._waypoints is not None:
-            return k.cascaded_pid_waypoints(self._integral, self._par, self._waypoints[0], self._waypoints[1],
-                                            float(t), x, y, z, vn, ve, vd, phi, theta, psi, p, q, r)
+        w = self._waypoints
+        if w is not None:
+            return k.cascaded_pid_waypoints(self._integral, self._par, w[0], w[1], t, *v)
         (xr, yr, zr), (vxr, vyr, vzr), (axr, ayr, azr) = self._reference(t)
         u1, u2, u3, u4, phi_c, theta_c = k.cascaded_pid(self._integral, self._par, xr, yr, zr, vxr, vyr, vzr,
-                                                        axr, ayr, azr, x, y, z, vn, ve, vd, phi, theta, psi,
-                                                        p, q, r)
+                                                        axr, ayr, azr, *v)
         return u1, u2, u3, u4, xr, yr, zr, phi_c, theta_c
 
 
