@@ -18,13 +18,13 @@ Sign conventions are the model's: elevator and aileron commands -1..1
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
+from functools import cached_property
 
 from ..earth import radii_of_curvature
 from ..errors import ParameterError
-from ..units import G0
 from ..validation import check_numbers
-from .base import Law
+from .base import Law, vector_step_of
 
 #: Phase codes the autopilot logs (``phase``), in flight order.
 PHASES = ("normal", "recovery", "straight-and-level", "turn", "localiser", "glideslope", "final")
@@ -37,6 +37,20 @@ def _wrap(a):
 
 def _clip(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
+
+
+_KERNELS = None
+
+
+def _kernels():
+    """The compiled steps (afcs.laws.transport_kernels), imported on first use: numba is not needed
+    to list the scenarios."""
+    global _KERNELS
+    if _KERNELS is None:
+        from . import transport_kernels
+
+        _KERNELS = transport_kernels
+    return _KERNELS
 
 
 @dataclass(frozen=True)
@@ -100,15 +114,16 @@ class ApproachPath:
             deviation (rad, positive right of the centreline as seen
             inbound), glideslope deviation (rad, positive above the path).
         """
+        return (_KERNELS or _kernels()).ils_deviations(float(lat), float(lon), float(h), *self._frame)
+
+    @cached_property
+    def _frame(self):
+        """The arguments of afcs.laws.transport_kernels.ils_deviations after the position: the
+        threshold, the course's cosine and sine, the radii at the threshold, the path's offsets."""
         r_m, r_n = radii_of_curvature(self.threshold_lat)
-        dx = (lat - self.threshold_lat) * r_m
-        dy = (lon - self.threshold_lon) * r_n * math.cos(0.5 * (lat + self.threshold_lat))
-        c, s = math.cos(self.course), math.sin(self.course)
-        along = -(dx * c + dy * s)
-        cross = -dx * s + dy * c
-        loc = math.atan2(cross, along + self.loc_offset)
-        gs = math.atan2(h - self.threshold_height, along + self.gs_offset) - self.glide_slope
-        return along, cross, loc, gs
+        return (float(self.threshold_lat), float(self.threshold_lon), math.cos(self.course), math.sin(self.course),
+                float(r_m), float(r_n), float(self.loc_offset), float(self.gs_offset), float(self.glide_slope),
+                float(self.threshold_height))
 
 
 @dataclass
@@ -190,6 +205,10 @@ class AutopilotSettings:
 class YawDamper(Law):
     """Washed-out yaw rate to the series rudder: ``delta = k s tau/(tau s + 1) r``.
 
+    Left to the interpreter: its step is a few operations, which cost less there
+    (0.3 us a call) than a call into compiled code does (0.8 us, measured). The
+    gain, washout, limit and rate are read at every step.
+
     Parameters
     ----------
     gain : float
@@ -214,10 +233,15 @@ class YawDamper(Law):
         self._lp = measurements["r"]
 
     def step(self, t, measurements):
-        r = measurements["r"]
-        dt = 1.0 / self.rate_hz
-        self._lp += (r - self._lp) * dt / self.washout
-        return {"yaw_damper_cmd": _clip(self.gain * (r - self._lp), -self.limit, self.limit)}
+        return {"yaw_damper_cmd": YawDamper.step_vector(self, t, (measurements["r"],))[0]}
+
+    @vector_step_of(step)
+    def step_vector(self, t, v):
+        """:meth:`step` on a sequence: the yaw rate (rad/s) in, the rudder command (rad) out, as a
+        1-tuple. What a Simulation calls."""
+        r = v[0]
+        lp = self._lp = self._lp + (r - self._lp) * (1.0 / self.rate_hz) / self.washout
+        return (_clip(self.gain * (r - lp), -self.limit, self.limit),)
 
 
 class ApproachGuidance:
@@ -229,6 +253,10 @@ class ApproachGuidance:
     measured drift), the climb rate (altitude hold or glideslope), the
     calibrated airspeed, and flaps and gear.
 
+    The arithmetic is compiled
+    (:func:`afcs.laws.transport_kernels.approach_guidance`); the plan and the
+    settings are read at :meth:`reset`.
+
     Parameters
     ----------
     plan : ApproachPlan
@@ -237,27 +265,105 @@ class ApproachGuidance:
         ``k_loc``, ``k_locdot``, ``k_gs``, ``hdot_limit``).
     flaps, gear : float
         Settings at the start (rad, 0..1).
+
+    Attributes
+    ----------
+    events : dict
+        Phase name -> time it was first entered (s), in flight order; one
+        dict per run (:meth:`reset` makes a new one), filled in as the run
+        goes.
     """
 
     measures = ("lat", "lon", "h", "vground", "vn", "ve", "psi")
     logs = ("phase", "phi_cmd", "heading_cmd", "height_cmd", "speed_cmd", "hdot_cmd",
             "along_m", "cross_m", "loc_dev", "gs_dev")
+    #: The keys of :meth:`update`'s dict, in the order the compiled guidance returns them.
+    targets = ("phase", "heading_cmd", "phi_cmd", "hdot_cmd", "height_cmd", "speed_cmd", "flaps", "gear",
+               "along_m", "cross_m", "loc_dev", "gs_dev")
 
     def __init__(self, plan, settings, flaps, gear):
         self.plan, self.s = plan, settings
         self.flaps0, self.gear0 = flaps, gear
         self.events = {}
+        _kernels()                                      # loaded with the law, not at a run's first step
 
     def reset(self, t0, m):
-        self.flaps, self.gear = self.flaps0, self.gear0
-        self.phase = "normal"
-        self.events = {"normal": t0}
-        self.hold_heading = m["psi"]
+        import numpy as np
 
-    def _enter(self, phase, t):
-        if phase != self.phase:
-            self.phase = phase
-            self.events.setdefault(phase, t)
+        names = _kernels().GUIDANCE_STATE
+        self._first = names.index("entered_normal")
+        st = np.full(len(names), math.nan)
+        st[[names.index(n) for n in ("phase", "hold_heading", "flaps", "gear")]] = (
+            PHASES.index("normal"), m["psi"], self.flaps0, self.gear0)
+        st[self._first] = t0
+        self._state, self._par = st, self._params()
+        self._noted = PHASES.index("normal")         # the last phase whose entry is in events
+        self.events = {"normal": t0}
+
+    def _params(self):
+        """The compiled guidance's parameters (layout: afcs.laws.transport_kernels.GUIDANCE_PARAMS)."""
+        import numpy as np
+
+        plan, s, path = self.plan, self.s, self.plan.path
+        lat0, lon0, cos_c, sin_c, r_m, r_n = path._frame[:6]
+        vals = {"threshold_lat": lat0, "threshold_lon": lon0, "course": path.course, "cos_course": cos_c,
+                "sin_course": sin_c, "r_m": r_m, "r_n": r_n, "loc_offset": path.loc_offset,
+                "gs_offset": path.gs_offset, "glide_slope": path.glide_slope,
+                "tan_glide_slope": math.tan(path.glide_slope), "threshold_height": path.threshold_height,
+                "altitude": plan.altitude, "heading": plan.heading, "cruise_speed": plan.cruise_speed,
+                "approach_speed": plan.approach_speed, "recovery_end": plan.recovery_end,
+                "has_fault": float(plan.fault_time is not None),
+                "fault_time": math.nan if plan.fault_time is None else plan.fault_time,
+                "turn_cross_track": plan.turn_cross_track, "intercept_angle": plan.intercept_angle,
+                "approach_flaps": plan.approach_flaps, "final_distance": plan.final_distance,
+                "configure_at_localiser": float(plan.configure_at == "localiser"),
+                **{n: getattr(s, n) for n in ("k_h", "k_hdot", "k_psi", "bank_limit", "k_loc", "k_locdot", "k_gs",
+                                              "hdot_limit")}}
+        return np.array([vals[n] for n in _kernels().GUIDANCE_PARAMS], dtype=float)
+
+    def _value(self, name):
+        return float(self._state[_kernels().GUIDANCE_STATE.index(name)])
+
+    def _set(self, name, value):
+        self._state[_kernels().GUIDANCE_STATE.index(name)] = value
+
+    @property
+    def phase(self):
+        """The current phase, one of :data:`PHASES`."""
+        return PHASES[int(self._value("phase"))]
+
+    @property
+    def hold_heading(self):
+        """Heading held in the normal and recovery phases (the heading at reset), rad."""
+        return self._value("hold_heading")
+
+    @hold_heading.setter
+    def hold_heading(self, value):
+        self._set("hold_heading", float(value))
+
+    @property
+    def flaps(self):
+        """Flap setting asked for, rad."""
+        return self._value("flaps")
+
+    @property
+    def gear(self):
+        """Gear asked for, 0 (up) .. 1 (down)."""
+        return self._value("gear")
+
+    def _note(self, phase):
+        """Copy into :attr:`events` the entry times of the phases entered since the last note.
+
+        Called when the phase differs from the one last noted (rarely: a handful of times a
+        run); each phase's first entry time is kept, and the phases entered in one step are
+        added in flight order, the order they were entered in.
+        """
+        st, first = self._state, self._first
+        for i, name in enumerate(PHASES):
+            t = float(st[first + i])
+            if not math.isnan(t):
+                self.events.setdefault(name, t)
+        self._noted = int(phase)
 
     def update(self, t, m, dt):
         """Targets at `t` from measurements `m`, for a law stepping every `dt` s.
@@ -270,63 +376,17 @@ class ApproachGuidance:
             (calibrated, m/s), ``flaps`` (rad), ``gear``, and the path
             deviations ``along_m``, ``cross_m``, ``loc_dev``, ``gs_dev``.
         """
-        s, plan = self.s, self.plan
-        along, cross, loc, gs = plan.path.deviations(m["lat"], m["lon"], m["h"])
-        # the cross-track rate from the ground velocity (inertial), not by differencing positions
-        course = plan.path.course
-        cross_rate = -m["vn"] * math.sin(course) + m["ve"] * math.cos(course)
-        # -- phase logic
-        if self.phase == "normal" and plan.fault_time is not None and t >= plan.fault_time:
-            self._enter("recovery", t)
-        if self.phase in ("normal", "recovery") and t >= plan.recovery_end:
-            self._enter("straight-and-level", t)
-        if self.phase == "straight-and-level" and cross <= plan.turn_cross_track:
-            self._enter("turn", t)
-        if self.phase == "turn":
-            # the localiser law asks for less than the intercept angle: capture
-            if abs(s.k_loc * cross + s.k_locdot * cross_rate) < plan.intercept_angle and cross < 3000.0:
-                self._enter("localiser", t)
-        if self.phase == "localiser" and gs >= 0.0:
-            self._enter("glideslope", t)
-        if self.phase == "glideslope" and along <= plan.final_distance:
-            self._enter("final", t)
-        # -- targets
-        vert = "gs" if self.phase in ("glideslope", "final") else "alt"
-        if self.phase in ("normal", "recovery"):
-            heading = self.hold_heading
-        elif self.phase == "straight-and-level":
-            heading = plan.heading
-        elif self.phase == "turn":
-            heading = course - plan.intercept_angle
-        else:
-            # the localiser law asks for a ground track; the drift (crosswind)
-            # measured by the inertial reference turns it into a heading
-            drift = _wrap(math.atan2(m["ve"], m["vn"]) - m["psi"]) if m["vground"] > 10.0 else 0.0
-            heading = course - drift - _clip(s.k_loc * cross + s.k_locdot * cross_rate,
-                                             -plan.intercept_angle, plan.intercept_angle)
-        # gear, approach flaps and the approach speed together (never slow with the flaps in)
-        configure = self.phase in (("localiser", "glideslope", "final") if plan.configure_at == "localiser"
-                                   else ("glideslope", "final"))
-        speed = plan.approach_speed if configure else plan.cruise_speed
-        if configure:
-            self.flaps, self.gear = plan.approach_flaps, 1.0
-        if vert == "alt":
-            height = plan.altitude
-            hdot_cmd = _clip(s.k_h / s.k_hdot * (height - m["h"]), -s.hdot_limit, s.hdot_limit)
-        else:
-            tan_g = math.tan(plan.path.glide_slope)
-            height = plan.path.threshold_height + (along + plan.path.gs_offset) * tan_g
-            hdot_cmd = -m["vground"] * tan_g + s.k_gs * (height - m["h"])
-        phi_cmd = _clip(s.k_psi * _wrap(heading - m["psi"]), -s.bank_limit, s.bank_limit)
-        return {"phase": float(PHASES.index(self.phase)), "heading_cmd": heading, "phi_cmd": phi_cmd,
-                "hdot_cmd": hdot_cmd, "height_cmd": height, "speed_cmd": speed, "flaps": self.flaps,
-                "gear": self.gear, "along_m": along, "cross_m": cross, "loc_dev": loc, "gs_dev": gs}
+        res = (_KERNELS or _kernels()).approach_guidance(
+            self._state, self._par, float(t), float(m["lat"]), float(m["lon"]), float(m["h"]),
+            float(m["vground"]), float(m["vn"]), float(m["ve"]), float(m["psi"]))
+        if res[0] != self._noted:
+            self._note(res[0])
+        return dict(zip(ApproachGuidance.targets, res))
 
 
-@dataclass
-class _Integrators:
-    hdot: float = 0.0
-    speed: float = 0.0
+def _autopilot_commands(engines):
+    return ("elevator_cmd", "aileron_cmd", "stabilizer_cmd", "flap_cmd", "gear_cmd") + \
+        tuple(f"throttle{n}" for n in engines)
 
 
 class Autopilot(Law):
@@ -336,6 +396,9 @@ class Autopilot(Law):
     closes them with a conventional autopilot: climb-rate error to pitch
     attitude (PI), pitch attitude and rate to the column with stabiliser
     auto-trim, bank to the wheel, and an autothrottle on calibrated airspeed.
+    The guidance and the loops are one compiled step
+    (:func:`afcs.laws.transport_kernels.autopilot`); the plan, trim and
+    settings are read at :meth:`reset`.
 
     Parameters
     ----------
@@ -349,6 +412,8 @@ class Autopilot(Law):
     """
 
     measures = ("lat", "lon", "h", "hdot", "vcas", "vground", "vn", "ve", "theta", "phi", "psi", "p", "q", "r")
+    #: The commands of the four-engine default; an instance's name its own engines' levers.
+    commands = _autopilot_commands((1, 2, 3, 4))
     logs = ("phase", "theta_cmd", "phi_cmd", "heading_cmd", "height_cmd", "speed_cmd",
             "along_m", "cross_m", "loc_dev", "gs_dev")
 
@@ -357,8 +422,7 @@ class Autopilot(Law):
         self.s = settings or AutopilotSettings()
         self.rate_hz = self.s.rate_hz
         self.engines = tuple(engines)
-        self.commands = ("elevator_cmd", "aileron_cmd", "stabilizer_cmd", "flap_cmd", "gear_cmd") + \
-            tuple(f"throttle{n}" for n in self.engines)
+        self.commands = _autopilot_commands(self.engines)
         self.guidance = ApproachGuidance(plan, self.s, self.trim["flaps"], self.trim["gear"])
 
     @property
@@ -367,40 +431,34 @@ class Autopilot(Law):
         return self.guidance.events
 
     def reset(self, t0, m):
-        self.i = _Integrators()
-        self.stab = self.trim["stabilizer"]
-        self.throttle = self.trim["throttle"]
-        self.theta0 = m["theta"]
+        import numpy as np
+
+        k, s = _kernels(), self.s
         self.guidance.reset(t0, m)
+        state = {"i_hdot": 0.0, "i_speed": 0.0, "stabilizer": self.trim["stabilizer"], "theta0": m["theta"]}
+        self._state = np.array([state[n] for n in k.AUTOPILOT_STATE], dtype=float)
+        par = {"dt": 1.0 / s.rate_hz, "theta_lo": s.theta_limits[0], "theta_hi": s.theta_limits[1],
+               "stab_lo": math.radians(-12.0), "stab_hi": math.radians(3.0), "throttle0": self.trim["throttle"],
+               **{n: getattr(s, n) for n in ("k_theta", "k_q", "k_trim", "k_hdot", "k_hi", "k_phi", "k_p", "k_v",
+                                             "k_vi")}}
+        self._par = np.array([par[n] for n in k.AUTOPILOT_PARAMS], dtype=float)
+        # what step_vector passes, looked up once: its call costs about as much as the arithmetic
+        self._kernel = k.autopilot
+        self._arrays = (self.guidance._state, self.guidance._par, self._state, self._par)
+        self._levers = len(self.engines)
 
     def step(self, t, m):
-        s, dt = self.s, 1.0 / self.s.rate_hz
-        g = self.guidance.update(t, m, dt)
-        # -- vertical: climb rate to pitch attitude, pitch to elevator, auto-trim
-        e_hdot = g["hdot_cmd"] - m["hdot"]
-        self.i.hdot = _clip(self.i.hdot + e_hdot * dt, -300.0, 300.0)
-        theta_cmd = _clip(self.theta0 + s.k_hdot * e_hdot + s.k_hi * self.i.hdot, *s.theta_limits)
-        q_cmd = G0 / max(m["vcas"], 30.0) * math.sin(abs(m["phi"])) * math.tan(abs(m["phi"]))
-        elev = -(s.k_theta * (theta_cmd - m["theta"]) + s.k_q * (q_cmd - m["q"]))
-        elev = _clip(elev, -1.0, 1.0)
-        self.stab = _clip(self.stab + s.k_trim * elev * dt, math.radians(-12.0), math.radians(3.0))
-        # -- lateral: bank to wheel
-        wheel = _clip(s.k_phi * (g["phi_cmd"] - m["phi"]) - s.k_p * m["p"], -1.0, 1.0)
-        # -- autothrottle
-        speed = g["speed_cmd"]
-        e_v = speed - m["vcas"]
-        thr = self.throttle + s.k_v * e_v + s.k_vi * self.i.speed
-        if 0.0 < thr < 1.0 or (thr >= 1.0 and e_v < 0) or (thr <= 0.0 and e_v > 0):
-            self.i.speed += e_v * dt
-        thr = _clip(thr, 0.0, 1.0)
-        out = {"elevator_cmd": elev, "aileron_cmd": wheel, "stabilizer_cmd": self.stab,
-               "flap_cmd": g["flaps"], "gear_cmd": g["gear"], "theta_cmd": theta_cmd}
-        for k in ("phase", "phi_cmd", "heading_cmd", "height_cmd", "speed_cmd", "along_m", "cross_m",
-                  "loc_dev", "gs_dev"):
-            out[k] = g[k]
-        for n in self.engines:
-            out[f"throttle{n}"] = thr
-        return out
+        out = Autopilot.step_vector(self, float(t), [float(m[n]) for n in Autopilot.measures])
+        return dict(zip(self.commands + Autopilot.logs, out))
+
+    @vector_step_of(step)
+    def step_vector(self, t, v):
+        """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the commands
+        then the logs (:attr:`commands` + :attr:`logs` order) out. What a Simulation calls."""
+        res = self._kernel(*self._arrays, t, *v)
+        if res[6] != self.guidance._noted:               # a phase was entered: its time goes to events
+            self.guidance._note(res[6])
+        return res[:5] + (res[5],) * self._levers + res[6:]
 
 
 __all__ = ["ApproachGuidance", "ApproachPath", "ApproachPlan", "Autopilot", "AutopilotSettings", "PHASES", "YawDamper"]
