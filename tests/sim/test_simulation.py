@@ -330,3 +330,45 @@ def test_the_vector_step_flies_the_run_the_dict_step_flies():
         runs.append(sim.run(5.0).timeseries)
     assert runs[0]["x"].abs().max() > 0.5, "the reference did not move the vehicle"
     assert runs[0].equals(runs[1])
+
+
+def test_a_run_advanced_in_pieces_is_the_run_in_one_go():
+    """Simulation.start and Run.advance: the same flight, law, event and samples included, advanced in
+    uneven pieces (some not on a sample) records bit for bit what run() records in one go; between pieces the
+    model rests at the instant reached."""
+    from afcs.laws import CascadedPID, Waypoints
+    from afcs.scenarios.qballx4 import hover_simulation
+    from afcs.sim import Event
+
+    ref = Waypoints([0.0, 2.0], [(0.0, 0.0, -1.0), (0.6, -0.4, -1.3)])
+    results = []
+    for pieces in ((1200,), (3, 397, 8, 1, 791)):
+        sim, geo = hover_simulation()
+        sim.add_law(CascadedPID(geo, ref))
+        sim.add_event(Event(1.01, {"failures/rotor[2]/effectiveness": 0.8}))
+        run = sim.start()
+        for n in pieces:
+            assert run.advance(n) is None
+        assert run.t == pytest.approx(3.0) and sim.fdm.get_sim_time() == pytest.approx(3.0)
+        results.append(run.finish())
+    a, b = (r.timeseries for r in results)
+    assert len(a) == 151 and a.equals(b)
+    assert results[1].events and results[1].events[0].t == 1.01
+
+
+def test_a_stopped_run_stays_stopped_and_steps_are_counted_whole():
+    """A run a condition stopped returns its reason and does not advance; a negative number of steps is
+    refused with a clear error."""
+    from afcs.errors import AfcsError
+    from afcs.scenarios.qballx4 import hover_simulation
+
+    sim, geo = hover_simulation()
+    sim.set("pwm1", 0.0)                              # no lift on a rotor: it rolls over
+    run = sim.start()
+    reason = run.advance(4000)
+    assert reason and reason.startswith("attitude-limit") and run.reason == reason
+    t = run.t
+    assert run.advance(400) == reason and run.t == t
+    assert run.finish().reason == reason
+    with pytest.raises(AfcsError, match="whole number of steps"):
+        sim.start().advance(-1)

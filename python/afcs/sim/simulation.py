@@ -643,122 +643,41 @@ class Simulation:
         """
         if not (duration > 0 and math.isfinite(duration)):
             raise AfcsError(f"duration must be a positive number of seconds, got {duration!r}")
-        rec_div = self._divisor(DEFAULT_RECORD_HZ if record_hz is None else record_hz, "recording",
-                                nearest=record_hz is None)
-        self.initialize()
-        begin = getattr(progress, "begin", None)
-        if begin is not None:
-            begin(self.describe())
-        if not getattr(self, "_observed", False):
-            self._observed = True
-            for observe in list(Simulation.observers):
-                observe(self)
-        rec = self._recorder_columns()
-        f = self.fdm
-        run = f.run
-        t0 = f.get_sim_time()
-        n_steps = int(round(duration / self.dt))
-        rows = []
-        events = list(self._events)
-        applied = []
-        conds = list(self._conditions)
-        cond_cols = sorted({(n, rec["index"][n]) for c in conds for n in c.signals})
-        laws, law_out, log_terms = [], [], []
-        for i, (law, div, meas, cmds, sensors) in enumerate(self._laws):
-            vector = _vector_step(law)
-            laws.append((div, _compiled_law_step(law, vector, meas, cmds, sensors)))
-            n_cmd = len(law.commands)
-            law_out.append(tuple([math.nan] * (n_cmd + len(law.logs))) if vector else {})
-            log_terms += [f"out[{i}][{n_cmd + tuple(law.logs).index(key)}]" if vector
-                          else f"out[{i}].get({key!r}, nan)" for _, li, key in rec["logs"] if li == i]
-        getters = rec["getters"]
-        record = _compiled_list(getters)
-        logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
-        watch, watched = self._watch(conds)
-        advance = _compiled_advance(run, watch)
-        quiet, always = _compiled_quiet(conds, rec["index"])
-        base = math.gcd(rec_div, *[div for _, div, _, _, _ in self._laws])
-        prog_every = max(base, (n_steps // 100) // base * base)
-        dt = self.dt
-        reason = "completed"
-        k = 0
-        t = t0
-        try:
-            while True:
-                t = t0 + k * dt
-                while events and events[0].t <= t + 0.5 * dt:
-                    ev = events.pop(0)
-                    for key, val in ev.set.items():
-                        self.set(key, val)
-                    applied.append(ev)
-                li = 0
-                for div, law_step in laws:
-                    if k % div == 0:
-                        law_out[li] = law_step(t)
-                    li += 1
-                if k % rec_div == 0 or k == n_steps:
-                    row = [t]
-                    row += record()
-                    row += logged(law_out)
-                    rows.append(row)
-                    checked = always if quiet(row) else conds
-                    if checked:
-                        values = {n: row[j] for n, j in cond_cols}
-                        for cond in checked:
-                            msg = cond.check(t, values)
-                            if msg:
-                                reason = msg
-                                break
-                        if reason != "completed":
-                            break
-                if k == n_steps:
-                    break
-                # JSBSim steps up to the next instant something happens
-                k_next = min((k // base + 1) * base, n_steps)
-                if events:
-                    k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
-                    if k < k_ev < k_next:
-                        k_next = k_ev
-                kk, stop = k, None
-                while kk < k_next:
-                    done = advance(k_next - kk)
-                    if not done:
-                        break
-                    # a watched signal left its envelope between samples: check there (reading
-                    # only the conditions' signals: on the ground this happens at every step)
-                    kk += done
-                    tt = t0 + kk * dt
-                    values = {n: getters[j - 1][0]() * getters[j - 1][1] + getters[j - 1][2]
-                              for n, j in cond_cols}
-                    stop = next((m for m in (c.check(tt, values) for c in watched) if m), None)
-                    if stop:
-                        rows.append([tt] + record() + logged(law_out))
-                        break
-                if stop:
-                    reason, k, t = stop, kk, tt
-                    break
-                if progress is not None and k_next // prog_every != k // prog_every:
-                    progress(k_next * dt, duration)
-                k = k_next
-        except BaseException as exc:
-            # nothing computed is lost: the samples so far travel with the exception
-            try:
-                partial = self._result(rows, rec, f"error: {type(exc).__name__}: {exc}", t, applied)
-            except Exception:  # noqa: BLE001 - the first error is the one to report
-                partial = None
-            if isinstance(exc, jsbsim.BaseError):
-                err = self._model_error(exc, "does not run")
-                err.partial_result = partial
-                raise err from None
-            with contextlib.suppress(AttributeError, TypeError):
-                exc.partial_result = partial
-            raise
-        if progress is not None:
-            progress(min(k * self.dt, duration), duration)
-        result = self._result(rows, rec, reason, t, applied)
-        if raise_on_stop and reason != "completed":
-            raise SimulationDiverged(reason, result)
+        run = self.start(record_hz, progress=progress, duration=duration)
+        run.advance(int(round(duration / self.dt)))
+        result = run.finish()
+        if raise_on_stop and result.reason != "completed":
+            raise SimulationDiverged(result.reason, result)
         return result
+
+    def start(self, record_hz=None, progress=None, duration=None):
+        """Start a run to be advanced piece by piece (what :meth:`run` does in one go).
+
+        Parameters
+        ----------
+        record_hz : float, optional
+            As for :meth:`run`.
+        progress : callable, optional
+            As for :meth:`run`; needs `duration`.
+        duration : float, optional
+            The run's planned length, s, for `progress` only.
+
+        Returns
+        -------
+        Run
+            Advance it with :meth:`Run.advance`, end it with :meth:`Run.finish`.
+
+        Examples
+        --------
+        >>> from afcs.scenarios.qballx4 import hover_simulation
+        >>> sim, geo = hover_simulation()
+        >>> run = sim.start()
+        >>> run.advance(400), run.t                    # 400 steps of 1/400 s
+        (None, 1.0)
+        >>> run.finish().reason
+        'completed'
+        """
+        return Run(self, record_hz, progress, duration)
 
     def _result(self, rows, rec, reason, t, applied):
         df = pd.DataFrame(np.array(rows, dtype=float).reshape(len(rows), len(rec["names"])),
@@ -803,3 +722,184 @@ class Simulation:
                 names.append(key)
         index = {n: j for j, n in enumerate(names)}
         return {"names": names, "getters": getters, "logs": logs, "index": index}
+
+
+class Run:
+    """A run in progress: the closed loop of a :class:`Simulation`, advanced a number of steps at a time.
+
+    Made by :meth:`Simulation.start`. Between two calls of :meth:`advance` the
+    model rests at an instant whose events, law steps and sample are still to
+    come (the next call begins with them), so that a caller can read the state
+    and change a law's inputs there: a learning environment sets its action so.
+
+    Attributes
+    ----------
+    t : float
+        Time of the instant the run rests at, s.
+    reason : str or None
+        Why the run stopped (a condition's reason), or None while it goes on.
+    """
+
+    def __init__(self, sim, record_hz=None, progress=None, duration=None):
+        self.sim = sim
+        self._rec_div = sim._divisor(DEFAULT_RECORD_HZ if record_hz is None else record_hz, "recording",
+                                     nearest=record_hz is None)
+        sim.initialize()
+        begin = getattr(progress, "begin", None)
+        if begin is not None:
+            begin(sim.describe())
+        if not getattr(sim, "_observed", False):
+            sim._observed = True
+            for observe in list(Simulation.observers):
+                observe(sim)
+        self._progress, self._duration = progress, duration
+        rec = self._rec = sim._recorder_columns()
+        f = sim.fdm
+        self._t0 = f.get_sim_time()
+        self._k = 0
+        self.t = self._t0
+        self.reason = None
+        self._rows = []
+        self._events = list(sim._events)
+        self._applied = []
+        conds = self._conds = list(sim._conditions)
+        self._cond_cols = sorted({(n, rec["index"][n]) for c in conds for n in c.signals})
+        laws, law_out, log_terms = [], [], []
+        for i, (law, div, meas, cmds, sensors) in enumerate(sim._laws):
+            vector = _vector_step(law)
+            laws.append((div, _compiled_law_step(law, vector, meas, cmds, sensors)))
+            n_cmd = len(law.commands)
+            law_out.append(tuple([math.nan] * (n_cmd + len(law.logs))) if vector else {})
+            log_terms += [f"out[{i}][{n_cmd + tuple(law.logs).index(key)}]" if vector
+                          else f"out[{i}].get({key!r}, nan)" for _, li, key in rec["logs"] if li == i]
+        self._laws, self._law_out = laws, law_out
+        self._record = _compiled_list(rec["getters"])
+        self._logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
+        watch, self._watched = sim._watch(conds)
+        self._advance = _compiled_advance(f.run, watch)
+        self._quiet, self._always = _compiled_quiet(conds, rec["index"])
+        self._base = math.gcd(self._rec_div, *[div for _, div, _, _, _ in sim._laws])
+
+    def _sample(self, t):
+        """Record the row at `t` and check the conditions on it; the stop reason or None."""
+        row = [t]
+        row += self._record()
+        row += self._logged(self._law_out)
+        self._rows.append(row)
+        checked = self._always if self._quiet(row) else self._conds
+        if checked:
+            values = {n: row[j] for n, j in self._cond_cols}
+            for cond in checked:
+                msg = cond.check(t, values)
+                if msg:
+                    return msg
+        return None
+
+    def advance(self, steps, final=False):
+        """Run `steps` JSBSim steps from the instant the run rests at (its events, laws and sample first).
+
+        Parameters
+        ----------
+        steps : int
+            JSBSim steps, >= 0.
+        final : bool, optional
+            Also take the instant reached (its events, law steps and a last
+            sample), as the end of a run does.
+
+        Returns
+        -------
+        str or None
+            The reason a condition stopped the run (then :attr:`reason` too),
+            else None. A stopped run does not advance.
+        """
+        if self.reason is not None:
+            return self.reason
+        steps = int(steps)
+        if steps < 0:
+            raise AfcsError(f"a run advances by a whole number of steps >= 0, got {steps}")
+        dt, t0, rec_div, base = self.sim.dt, self._t0, self._rec_div, self._base
+        k = self._k
+        k_end = k + steps
+        events, advance, record, logged, law_out = (self._events, self._advance, self._record, self._logged,
+                                                    self._law_out)
+        getters, cond_cols, watched = self._rec["getters"], self._cond_cols, self._watched
+        laws = self._laws
+        progress, duration = self._progress, self._duration
+        prog_every = max(base, (int(round(duration / dt)) // 100) // base * base) if progress and duration else 0
+        reason = None
+        t = t0 + k * dt
+        try:
+            while True:
+                t = t0 + k * dt
+                if k == k_end and not final:
+                    break
+                while events and events[0].t <= t + 0.5 * dt:
+                    ev = events.pop(0)
+                    for key, val in ev.set.items():
+                        self.sim.set(key, val)
+                    self._applied.append(ev)
+                li = 0
+                for div, law_step in laws:
+                    if k % div == 0:
+                        law_out[li] = law_step(t)
+                    li += 1
+                if k % rec_div == 0 or k == k_end:
+                    reason = self._sample(t)
+                    if reason:
+                        break
+                if k == k_end:
+                    break
+                # JSBSim steps up to the next instant something happens
+                k_next = min((k // base + 1) * base, k_end)
+                if events:
+                    k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
+                    if k < k_ev < k_next:
+                        k_next = k_ev
+                kk, stop = k, None
+                while kk < k_next:
+                    done = advance(k_next - kk)
+                    if not done:
+                        break
+                    # a watched signal left its envelope between samples: check there (reading
+                    # only the conditions' signals: on the ground this happens at every step)
+                    kk += done
+                    tt = t0 + kk * dt
+                    values = {n: getters[j - 1][0]() * getters[j - 1][1] + getters[j - 1][2]
+                              for n, j in cond_cols}
+                    stop = next((m for m in (c.check(tt, values) for c in watched) if m), None)
+                    if stop:
+                        self._rows.append([tt] + record() + logged(law_out))
+                        break
+                if stop:
+                    reason, k, t = stop, kk, tt
+                    break
+                if prog_every and k_next // prog_every != k // prog_every:
+                    progress(k_next * dt, duration)
+                k = k_next
+        except BaseException as exc:
+            self._k, self.t = k, t
+            # nothing computed is lost: the samples so far travel with the exception
+            try:
+                partial = self.sim._result(self._rows, self._rec, f"error: {type(exc).__name__}: {exc}", t,
+                                           self._applied)
+            except Exception:  # noqa: BLE001 - the first error is the one to report
+                partial = None
+            if isinstance(exc, jsbsim.BaseError):
+                err = self.sim._model_error(exc, "does not run")
+                err.partial_result = partial
+                raise err from None
+            with contextlib.suppress(AttributeError, TypeError):
+                exc.partial_result = partial
+            raise
+        self._k, self.t = k, t
+        if reason:
+            self.reason = reason
+        return reason
+
+    def finish(self):
+        """End the run: take the instant it rests at (a last sample), and return the :class:`SimResult`."""
+        if self.reason is None:
+            self.advance(0, final=True)
+        if self._progress is not None and self._duration:
+            self._progress(min(self._k * self.sim.dt, self._duration), self._duration)
+        return self.sim._result(self._rows, self._rec, self.reason or "completed", self.t, self._applied)
