@@ -57,8 +57,10 @@ def test_run_without_figures_writes_everything_else(tmp_path):
 
 
 def test_strict_fails_on_a_failed_criterion(tmp_path):
+    # --no-figures: the claim is the exit status and the FAIL line, which the figures (about 1 s a run)
+    # have no part in; the second run replaces the first
     args = ["run", "qballx4-square", "-p", "side=3", "-p", "leg_time=1", "--out", str(tmp_path), "--no-progress",
-            "--force"]        # the second run replaces the first
+            "--force", "--no-figures"]
     p = afcs(*args, "--strict")
     assert p.returncode == 1, p.stdout + p.stderr
     assert "FAIL" in p.stdout
@@ -367,13 +369,15 @@ def test_list_is_a_short_table_and_show_gives_one_in_full(tmp_path, capsys, monk
 
 
 def test_progress_into_a_log_is_a_few_named_lines_not_bar_redraws(tmp_path):
-    p = afcs("run", "qballx4-square", "--out", str(tmp_path / "r"))
+    # --no-figures: the claim is the progress lines of the simulations, drawn before any figure (about 1 s
+    # a run saved); the runs are the default ones, flown in full
+    p = afcs("run", "qballx4-square", "--out", str(tmp_path / "r"), "--no-figures")
     assert p.returncode == 0
     lines = [ln for ln in p.stderr.splitlines() if "qballx4-square (simulation" in ln]
     assert "\r" not in p.stderr and 2 <= len(lines) <= 5, p.stderr
     assert "100 %" in lines[-1]
     assert all("(simulation 1: QballX4, CascadedPID)" in ln for ln in lines), lines   # what it flies
-    p = afcs("run", "qballx4-gspid-thrust-loss", "--out", str(tmp_path / "g"))
+    p = afcs("run", "qballx4-gspid-thrust-loss", "--out", str(tmp_path / "g"), "--no-figures")
     assert p.returncode == 0, p.stderr
     # each case names its law and its fault, if any
     cases = sorted({ln.split("(simulation ")[1].split(")")[0] for ln in p.stderr.splitlines()
