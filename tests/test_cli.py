@@ -119,10 +119,11 @@ def test_the_trim_anchor_is_fgtrim_where_it_can_work(capfd):
 
 def test_bench_b747_json():
     """The B747RECOVER's loop against raw JSBSim: its steps are the scenario's, its ratio what the times say."""
-    p = afcs("bench", "--b747", "--json")
+    p = afcs("bench", "--b747", "--json", "--repeat", "1")
     assert p.returncode == 0, p.stderr
     r = json.loads(p.stdout)
     assert r["scenario"] == "recover-nominal" and r["steps"] > 120 * 400     # the profile flies 577 s at 120 Hz
+    assert r["repeat"] == 1
     assert r["ratio"] == pytest.approx(r["raw_us_per_step"] / r["closed_loop_us_per_step"])
 
 

@@ -2,7 +2,8 @@
 
 Run with ``afcs bench``. Both runs step the Qball-X4 at 400 Hz from a trimmed
 hover; the closed-loop run adds the baseline cascaded PID at 200 Hz and the
-recorder at its default rate, as a scenario would.
+recorder at its default rate, as a scenario would. Steps per second are of
+CPU time.
 """
 
 from __future__ import annotations
@@ -42,8 +43,12 @@ class BenchResult:
         return asdict(self)
 
 
-def bench(duration=30.0, repeat=3):
-    """Measure raw and closed-loop steps/s (best of `repeat` runs of `duration` s).
+def bench(duration=30.0, repeat=5):
+    """Measure raw and closed-loop steps/s (best of `repeat` runs of `duration` s each, CPU time).
+
+    The runs of each kind take turns, and each kind's fastest is kept: on a shared machine
+    one JSBSim step's cost moves by a third from one second to the next. CPU time (the
+    process's own), so that time given to other processes is not counted.
 
     Returns
     -------
@@ -63,29 +68,29 @@ def bench(duration=30.0, repeat=3):
         sim, geo = hover_simulation()
         sim.initialize()
         run = sim.fdm.run
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         for _ in range(steps):
             run()
-        raw = max(raw, steps / (time.perf_counter() - t0))
+        raw = max(raw, steps / (time.process_time() - t0))
 
         sim, geo = hover_simulation()
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         sim.run(duration)
-        no_law = max(no_law, steps / (time.perf_counter() - t0))
+        no_law = max(no_law, steps / (time.process_time() - t0))
 
         sim, geo = hover_simulation()
         ref = Waypoints([0.0, duration], [(0.0, 0.0, -1.0), (1.0, 1.0, -1.0)])
         sim.add_law(CascadedPID(geo, ref))
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         sim.run(duration)
-        closed = max(closed, steps / (time.perf_counter() - t0))
+        closed = max(closed, steps / (time.process_time() - t0))
 
         sim, geo = hover_simulation()
         sim.add_law(CascadedPID(geo, ref))
         stream = FlightGearStream("127.0.0.1", dead_port, rate_hz=60.0).attach(sim)
-        t0 = time.perf_counter()
+        t0 = time.process_time()
         sim.run(duration)
-        streamed = max(streamed, steps / (time.perf_counter() - t0))
+        streamed = max(streamed, steps / (time.process_time() - t0))
         stream.close()
     return BenchResult(raw, closed, closed / raw, steps, streamed, streamed / closed, no_law, no_law / raw)
 
@@ -620,46 +625,51 @@ def bench_campaign(name="ch47-envelope", workers=(1, 2)):
     return {"campaign": name, "runs": len(campaign.runs(quick=True)), "rows": rows}
 
 
-def bench_b747(scenario="recover-nominal"):
+def bench_b747(scenario="recover-nominal", repeat=3):
     """The B747RECOVER's closed loop against raw JSBSim: a RECOVER scenario's runs, then as many raw steps.
 
     The scenario's own runs are timed (its laws at 40 Hz, JSBSim at 120 Hz, its recorder), CPU time;
-    raw JSBSim then steps a fresh model from the same trim the same number of times.
+    raw JSBSim then steps a fresh model from the same trim the same number of times. The pair is
+    repeated `repeat` times and each side's fastest kept: on a shared machine one JSBSim step's cost
+    moves by a third from one second to the next, and a ratio of two single runs with it.
 
     Returns
     -------
     dict
-        ``scenario``, ``steps``, ``closed_loop_us_per_step``, ``raw_us_per_step`` and ``ratio``
-        (raw over closed-loop time: 1 when the loop costs nothing).
+        ``scenario``, ``steps``, ``closed_loop_us_per_step``, ``raw_us_per_step`` (the fastest of
+        each), ``ratio`` (raw over closed-loop time: 1 when the loop costs nothing) and ``repeat``.
     """
     from .scenarios import get_scenario
     from .sim.simulation import Simulation
 
-    spent = {"cpu": 0.0, "steps": 0, "sim": None}
     run = Simulation.run
+    closed, raw_best, n = math.inf, math.inf, 0
+    for _ in range(repeat):
+        spent = {"cpu": 0.0, "steps": 0, "sim": None}
 
-    def timed(self, duration, *args, **kwargs):
+        def timed(self, duration, *args, _spent=spent, **kwargs):
+            t0 = time.process_time()
+            res = run(self, duration, *args, **kwargs)
+            _spent["cpu"] += time.process_time() - t0
+            _spent["steps"] += int(round((res.t_end - float(res.timeseries["t"].iloc[0])) / self.dt))
+            _spent["sim"] = self
+            return res
+
+        Simulation.run = timed
+        try:
+            get_scenario(scenario).run()
+        finally:
+            Simulation.run = run
+        first = spent["sim"]
+        raw = Simulation(first.vehicle, dt=first.dt)
+        raw.set_trim(first._trim)
+        raw.initialize()
+        step = raw.fdm.run
+        n = spent["steps"]
         t0 = time.process_time()
-        res = run(self, duration, *args, **kwargs)
-        spent["cpu"] += time.process_time() - t0
-        spent["steps"] += int(round((res.t_end - float(res.timeseries["t"].iloc[0])) / self.dt))
-        spent["sim"] = self
-        return res
-
-    Simulation.run = timed
-    try:
-        get_scenario(scenario).run()
-    finally:
-        Simulation.run = run
-    first = spent["sim"]
-    raw = Simulation(first.vehicle, dt=first.dt)
-    raw.set_trim(first._trim)
-    raw.initialize()
-    step = raw.fdm.run
-    n = spent["steps"]
-    t0 = time.process_time()
-    for _ in range(n):
-        step()
-    raw_cpu = time.process_time() - t0
-    return {"scenario": scenario, "steps": n, "closed_loop_us_per_step": 1e6 * spent["cpu"] / n,
-            "raw_us_per_step": 1e6 * raw_cpu / n, "ratio": raw_cpu / spent["cpu"]}
+        for _ in range(n):
+            step()
+        raw_best = min(raw_best, (time.process_time() - t0) / n)
+        closed = min(closed, spent["cpu"] / n)
+    return {"scenario": scenario, "steps": n, "closed_loop_us_per_step": 1e6 * closed,
+            "raw_us_per_step": 1e6 * raw_best, "ratio": raw_best / closed, "repeat": repeat}

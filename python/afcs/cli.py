@@ -723,7 +723,7 @@ def cmd_bench(args):
                   f"{r['step_max_us']:7.0f}")
         return 0
     if args.trim:
-        tr = bench_trim(repeat=args.repeat)
+        tr = bench_trim(repeat=args.repeat or 20)
         if args.json:
             print(json.dumps(_jsonable(tr.to_dict()), indent=2))
             return 0
@@ -755,11 +755,12 @@ def cmd_bench(args):
             print(f"  {r['workers']:3d} worker(s)  {r['wall_s']:8.1f} s wall  speed-up {r['speedup']:.2f}x")
         return 0
     if args.b747:
-        res = bench_b747()
+        res = bench_b747(repeat=args.repeat or 3)
         if args.json:
             print(json.dumps(_jsonable(res), indent=2))
             return 0
-        print(f"B747RECOVER, {res['scenario']} ({res['steps']} JSBSim steps at 120 Hz, laws at 40 Hz; CPU time):")
+        print(f"B747RECOVER, {res['scenario']} ({res['steps']} JSBSim steps at 120 Hz, laws at 40 Hz; CPU time, "
+              f"fastest of {res['repeat']} pairs):")
         print(f"  closed loop {res['closed_loop_us_per_step']:.1f} us a step, raw JSBSim {res['raw_us_per_step']:.1f} "
               f"us a step: ratio {res['ratio']:.2f}")
         return 0
@@ -1351,8 +1352,9 @@ def build_parser():
                         "from its source: docs/nav.md)")
     s.add_argument("--ftc", action="store_true",
                    help="RECOVER fault-tolerant laws: law step time and runs against real time (200 s runs)")
-    s.add_argument("--repeat", type=_number(1, 10000, integer=True), default=20,
-                   help="trims per condition (median reported)")
+    s.add_argument("--repeat", type=_number(1, 10000, integer=True), default=None,
+                   help="with --trim: trims per condition, median reported (default 20); with --b747: pairs of "
+                        "runs, the fastest of each side kept (default 3)")
     s.add_argument("--b747", action="store_true",
                    help="the B747RECOVER's closed loop (recover-nominal) against raw JSBSim from the same trim")
     s.add_argument("--nmpc", action="store_true",

@@ -372,3 +372,44 @@ def test_a_stopped_run_stays_stopped_and_steps_are_counted_whole():
     assert run.finish().reason == reason
     with pytest.raises(AfcsError, match="whole number of steps"):
         sim.start().advance(-1)
+
+
+def test_run_check_stops_at_the_instant_reached_and_a_per_instance_vector_step_is_taken():
+    """Run.check() judges the conditions on the signals now (the sample there belongs to the next piece): a
+    condition that fires from 0.11 s does not stop a piece ending at 0.12 s, but check() there does, with the
+    stopping row recorded. A law whose commands are set per instance takes the vector path when its mark says
+    the vector step follows them."""
+    from afcs.laws.base import Law, vector_step_of
+    from afcs.scenarios.qballx4 import hover_simulation
+    from afcs.sim.conditions import Condition
+    from afcs.sim.simulation import _vector_step
+
+    class Hold(Law):
+        def __init__(self, names, value):
+            self.commands, self.value, self.rate_hz = tuple(names), value, 200.0
+
+        def step(self, t, m):
+            return dict.fromkeys(self.commands, self.value)
+
+        @vector_step_of(step, per_instance=True)
+        def step_vector(self, t, v):
+            return [self.value] * len(self.commands)
+
+    class Late(Condition):
+        signals = ("h",)
+
+        def check(self, t, values):
+            return f"late at {t:.3f} s" if t > 0.11 else None
+
+    sim, geo = hover_simulation()
+    law = Hold(("pwm1", "pwm2", "pwm3", "pwm4"), geo.hover_pwm)
+    assert _vector_step(law)
+    sim.add_law(law)
+    sim.add_condition(Late())
+    run = sim.start()
+    assert run.advance(48) is None and run.t == pytest.approx(0.12)
+    assert run.check() == "late at 0.120 s" and run.reason == "late at 0.120 s"
+    assert run.advance(8) == run.reason and run.t == pytest.approx(0.12)
+    res = run.finish()
+    assert res.reason == "late at 0.120 s" and res.timeseries["t"].iloc[-1] == pytest.approx(0.12)
+    assert res.timeseries["pwm1"].iloc[-1] == pytest.approx(geo.hover_pwm)   # the vector step wrote it

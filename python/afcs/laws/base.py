@@ -50,18 +50,20 @@ class Law:
         raise TypeError(f"{type(self).__name__} must define step()")
 
 
-def vector_step_of(step):
+def vector_step_of(step, per_instance=False):
     """Mark a law's ``step_vector`` as its `step` on sequences: what a Simulation may call instead.
 
     ``step_vector(t, values)`` takes the measurements as a sequence in :attr:`Law.measures`
     order and returns the commands then the logs, in :attr:`Law.commands` + :attr:`Law.logs`
     order: no dict is built on either side. The Simulation calls it only while the law's
     ``step`` is still the `step` named here (a subclass or a patch that replaces ``step`` is
-    obeyed) and its measures, commands and logs are its class's.
+    obeyed) and its measures, commands and logs are its class's, or, with `per_instance`,
+    whatever the instance has (a law that sets them in its constructor and whose
+    ``step_vector`` follows them).
     """
     def mark(fn):
         fn.stands_for = step
+        fn.per_instance = bool(per_instance)
         return fn
 
     return mark
-

@@ -100,12 +100,15 @@ def _vector_step(law):
 
     Yes when its class marks it as its step on sequences (:func:`afcs.laws.base.vector_step_of`),
     the law's ``step`` is still that one (not replaced by a subclass, on the class or on the
-    instance) and its measures, commands and logs are the class's (not extended per instance).
+    instance) and its measures, commands and logs are the class's (not extended per instance),
+    unless the mark says its vector step follows the instance's.
     """
     cls = type(law)
     vec = getattr(cls, "step_vector", None)
     if vec is None or "step" in vars(law) or getattr(vec, "stands_for", None) is not getattr(cls, "step", None):
         return False
+    if getattr(vec, "per_instance", False):
+        return True
     owner = next(c for c in cls.__mro__ if "step_vector" in c.__dict__)
     return all(tuple(getattr(law, a)) == tuple(getattr(owner, a)) for a in ("measures", "commands", "logs"))
 
@@ -894,6 +897,23 @@ class Run:
         self._k, self.t = k, t
         if reason:
             self.reason = reason
+        return reason
+
+    def check(self):
+        """Check every condition on the signals now (between samples); the stop reason or None.
+
+        For a caller that advances a run piece by piece and must know at once
+        whether the instant reached ends it (the sample there is taken only
+        by the next piece). A reason stops the run.
+        """
+        if self.reason is not None:
+            return self.reason
+        getters = self._rec["getters"]
+        values = {n: getters[j - 1][0]() * getters[j - 1][1] + getters[j - 1][2] for n, j in self._cond_cols}
+        reason = next((m for m in (c.check(self.t, values) for c in self._conds) if m), None)
+        if reason:
+            self.reason = reason
+            self._rows.append([self.t] + self._record() + self._logged(self._law_out))
         return reason
 
     def finish(self):
