@@ -1,0 +1,144 @@
+"""``afcs/B747-Recover-v0``: hold the trimmed cruise through a RECOVER failure (book ch. 7)."""
+
+from __future__ import annotations
+
+import math
+
+from ..sim.conditions import AttitudeLimit, LoadLimit
+from ..units import KT
+from .core import AfcsEnv, Channel, FailureMode
+
+DEG = math.pi / 180.0
+
+#: Tolerances that normalise the reward terms: the RECOVER criteria of the recovery and
+#: straight-and-level phases (afcs.assess.recover.RECOVER_CRITERIA): bank 10 deg, height
+#: 60 m (200 ft), speed 10 kt, body rates 2 deg/s.
+TOLERANCES = {"bank": 10 * DEG, "height": 60.0, "speed": 10 * KT, "rates": 2 * DEG}
+#: A normalised term counts at most this much (squared: 9 a second).
+TERM_CAP = 3.0
+
+_ELEVATORS = tuple(f"failures/elevator-{s}/stuck" for s in ("left-inboard", "left-outboard", "right-inboard",
+                                                            "right-outboard"))
+
+
+class B747RecoverEnv(AfcsEnv):
+    """The B747RECOVER in the RECOVER profile's trimmed cruise: keep it there while a failure strikes.
+
+    The start is the RECOVER scenario's trim (3,000 ft, 210 KIAS, flaps 10,
+    328.85 t, heading south; ``afcs.scenarios.recover.start_trim``), trimmed
+    once per environment. JSBSim at 120 Hz, the agent at 10 Hz, 60 s
+    episodes, the failure at 5-15 s.
+
+    Observations: calibrated airspeed (m/s), angle of attack and sideslip,
+    roll, pitch, heading (rad), body rates (rad/s), height above ground (m),
+    climb rate (m/s), normal load factor (g). Actions: column, wheel and
+    pedals (-1..1) and the four throttles (0..1); in residual mode offsets
+    on the baseline autopilot (pitch with auto-trim, heading and altitude
+    hold, autothrottle) and yaw damper of the RECOVER scenarios (the pedals
+    on their trim value).
+
+    Failures (systems/B747RECOVER-failures.xml; the scenarios' set,
+    ``afcs.scenarios.recover.FAILURES``): ``rudder-runaway`` (upper or
+    lower rudder, either way), ``stabiliser-runaway`` (either way),
+    ``elevator-jam``, ``aileron-stuck`` (left inboard and outboard),
+    ``vertical-tail-loss`` (20-100 % of the fin), ``engine-separation`` (one
+    engine), ``flight1862`` (engines 3 and 4, hydraulics 3 and 4, the
+    right-wing damage).
+
+    Reward per step: minus the step (s) times the sum of the squared
+    deviations from the trim in bank, height, calibrated airspeed and body
+    rate, each over its RECOVER tolerance (:data:`TOLERANCES`) and capped
+    at 3. The episode ends past 60 deg of bank or 45 deg of pitch (an
+    upset), outside -0.5..2.5 g, on the ground or at NaN; ending early costs
+    the capped maximum, 36, for each second left.
+    """
+
+    observations = (
+        Channel("vcas", 0.0, 260.0, "m/s", "calibrated airspeed"),
+        Channel("alpha", -0.6, 0.8, "rad", "angle of attack"),
+        Channel("beta", -0.6, 0.6, "rad", "sideslip"),
+        Channel("phi", -60 * DEG, 60 * DEG, "rad", "roll (past 60 deg the episode ends)"),
+        Channel("theta", -45 * DEG, 45 * DEG, "rad", "pitch"),
+        Channel("psi", 0.0, 2.0 * math.pi, "rad", "heading"),
+        Channel("p", -1.5, 1.5, "rad/s", "roll rate"),
+        Channel("q", -1.5, 1.5, "rad/s", "pitch rate"),
+        Channel("r", -1.5, 1.5, "rad/s", "yaw rate"),
+        Channel("h", 0.0, 4000.0, "m", "height above the ground"),
+        Channel("hdot", -150.0, 150.0, "m/s", "climb rate"),
+        Channel("nz", -0.5, 2.5, "g", "normal load factor at the pilot"),
+    )
+    actions = (
+        Channel("elevator_cmd", -1.0, 1.0, "1", "column, -1 pull .. 1 push"),
+        Channel("aileron_cmd", -1.0, 1.0, "1", "wheel, -1 left .. 1 right"),
+        Channel("rudder_cmd", -1.0, 1.0, "1", "pedals"),
+    ) + tuple(Channel(f"throttle{n}", 0.0, 1.0, "1", f"throttle lever of engine {n}") for n in range(1, 5))
+    residual_bounds = (0.3, 0.3, 0.3, 0.2, 0.2, 0.2, 0.2)
+    failures = (
+        FailureMode("rudder-runaway", (("failures/rudder-upper/runaway",), ("failures/rudder-lower/runaway",)),
+                    (-1.0, 1.0), "a rudder runs to its limit, either way", values=(-1.0, 1.0)),
+        FailureMode("stabiliser-runaway", (("failures/stabilizer/runaway",),), (-1.0, 1.0),
+                    "the stabiliser runs at its trim rate to a limit, either way", values=(-1.0, 1.0)),
+        FailureMode("elevator-jam", (_ELEVATORS,), (1.0, 1.0), "all four elevator segments jam", values=(1.0,)),
+        FailureMode("aileron-stuck", (("failures/aileron-left-inboard/stuck", "failures/aileron-left-outboard/stuck"),),
+                    (1.0, 1.0), "left inboard and outboard ailerons stuck", values=(1.0,)),
+        FailureMode("vertical-tail-loss", (("failures/vertical-tail/lost",),), (0.2, 1.0),
+                    "a fraction of the fin and rudders lost"),
+        FailureMode("engine-separation", tuple((f"failures/engine[{n}]/separated",) for n in range(1, 5)),
+                    (1.0, 1.0), "one engine and its pylon leave", values=(1.0,)),
+        FailureMode("flight1862", (("failures/engine[3]/separated", "failures/engine[4]/separated",
+                                    "failures/hydraulics[3]/lost", "failures/hydraulics[4]/lost",
+                                    "failures/wing-right/leading-edge-damage"),),
+                    (1.0, 1.0), "Flight 1862: engines 3 and 4, hydraulics 3 and 4, right-wing damage", values=(1.0,)),
+    )
+    failure_time = (5.0, 15.0)
+    control_hz = 10.0
+    episode_s = 60.0
+    worst_rate = 4 * TERM_CAP ** 2
+
+    def __init__(self, residual_to=None, failures=None, no_failure_probability=0.0, render_mode=None,
+                 weight_t=328.85, cruise_kias=210.0):
+        super().__init__(residual_to, failures, no_failure_probability, render_mode)
+        self.weight_t, self.cruise_kias = float(weight_t), float(cruise_kias)
+        self._trim = None
+
+    def _build(self):
+        from ..laws.transport import ApproachPlan, Autopilot, YawDamper
+        from ..model import load
+        from ..scenarios.recover import START_FLAPS, START_HEIGHT, approach_path, start_trim
+        from ..sim.simulation import Simulation
+
+        if self._trim is None:           # the trim is the environment's, not an episode's
+            self._trim = start_trim(load("B747RECOVER"), self.weight_t, self.cruise_kias)
+        tr = self._trim
+        sim = Simulation("B747RECOVER", dt=1.0 / 120.0)
+        sim.set_trim(tr)
+        sim.clear_conditions()
+        from ..sim.conditions import GroundImpact, NotANumber
+
+        from ..vehicles import get_vehicle
+
+        v = get_vehicle("B747RECOVER")
+        for cond in (NotANumber(), GroundImpact(min_height=v.resting_height - v.impact_margin,
+                                               touch_height=v.resting_height + 0.02),
+                     AttitudeLimit(max_roll=60 * DEG, max_pitch=45 * DEG), LoadLimit(min_nz=-0.5, max_nz=2.5)):
+            sim.add_condition(cond)
+        u = tr.inputs
+        start = {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
+                 "thrust": u["fcs/throttle-cmd-norm[1]"], "flaps": START_FLAPS, "gear": 0.0}
+        # the normal phase for the whole episode: heading held where it starts, altitude, cruise speed
+        plan = ApproachPlan(path=approach_path(), altitude=START_HEIGHT, heading=math.pi,
+                            cruise_speed=self.cruise_kias * KT, approach_speed=self.cruise_kias * KT,
+                            recovery_end=math.inf)
+        sim.initialize()
+        self._hold = {"h": sim.get("h"), "vcas": sim.get("vcas")}
+        return sim, [YawDamper(), Autopilot(plan, start)]
+
+    def _reward(self, values, action):
+        tol, cap = TOLERANCES, TERM_CAP
+
+        def term(x, t):
+            return -min(cap, abs(x) / t) ** 2 / self.control_hz
+
+        rate = math.sqrt(values["p"] ** 2 + values["q"] ** 2 + values["r"] ** 2)
+        return {"bank": term(values["phi"], tol["bank"]), "height": term(values["h"] - self._hold["h"], tol["height"]),
+                "speed": term(values["vcas"] - self._hold["vcas"], tol["speed"]), "rates": term(rate, tol["rates"])}
