@@ -100,15 +100,19 @@ def discrete_dynamics(model, dt, substeps=2):
     p = ca.SX(ca.DM(p0))
     for k, name in enumerate(ALPHA_PARAMS):
         p[model.index("p", name)] = a[k]
+    return ca.Function("F", [x, u, a], [_rk4(model, x, u, p, dt, substeps)], ["x", "u", "alpha"], ["x_next"])
+
+
+def _rk4(model, x, u, p, dt, substeps):
+    """The model's state after `dt` s from `x` under `u`, `p`: `substeps` classical Runge-Kutta steps."""
     h = dt / substeps
-    xk = x
     for _ in range(substeps):
-        k1 = model.f(xk, u, p)
-        k2 = model.f(xk + 0.5 * h * k1, u, p)
-        k3 = model.f(xk + 0.5 * h * k2, u, p)
-        k4 = model.f(xk + h * k3, u, p)
-        xk = xk + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return ca.Function("F", [x, u, a], [xk], ["x", "u", "alpha"], ["x_next"])
+        k1 = model.f(x, u, p)
+        k2 = model.f(x + 0.5 * h * k1, u, p)
+        k3 = model.f(x + 0.5 * h * k2, u, p)
+        k4 = model.f(x + h * k3, u, p)
+        x = x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return x
 
 
 class LocalFrame:
@@ -194,13 +198,7 @@ def stage_functions(model, frame, substeps=1):
     ilat, ilon = model.index("x", "lat"), model.index("x", "lon")
     lat, lon = frame.lat_lon(x[ilat], x[ilon])
     xk = ca.vertcat(*[lat if k == ilat else (lon if k == ilon else x[k]) for k in range(nx)])
-    dt = h / substeps
-    for _ in range(substeps):
-        k1 = model.f(xk, u, p)
-        k2 = model.f(xk + 0.5 * dt * k1, u, p)
-        k3 = model.f(xk + 0.5 * dt * k2, u, p)
-        k4 = model.f(xk + dt * k3, u, p)
-        xk = xk + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    xk = _rk4(model, xk, u, p, h, substeps)
     north, east = frame.north_east(xk[ilat], xk[ilon])
     xn = ca.vertcat(*[north if k == ilat else (east if k == ilon else xk[k]) for k in range(nx)])
     names = ["x", "u", "alpha", "h"]
