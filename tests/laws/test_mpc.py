@@ -119,7 +119,7 @@ def test_alpha_parameter_is_checked():
         get_scenario("qballx4-mpc-fault").run(alpha="0.9,0.7")
 
 
-def test_compiled_stages_are_the_interpreted_ones(model, monkeypatch, tmp_path):
+def test_compiled_stages_are_the_interpreted_ones(model, monkeypatch):
     """The C-compiled stage and its Jacobians give the interpreted SX functions' numbers; with no compiler
     found the stages fall back to the interpreted functions, and those also match a finite difference."""
     import afcs.laws.mpc as mpc
@@ -146,9 +146,9 @@ def test_compiled_stages_are_the_interpreted_ones(model, monkeypatch, tmp_path):
         return                                                            # nothing to compare with
     monkeypatch.undo()
     monkeypatch.setattr(mpc, "_STAGES", {})
-    monkeypatch.setenv("AFCS_CACHE", str(tmp_path))
+    # the machine's cache, which the book case's runs share: compiling anew here would cost 16-23 s a run
     c_mpc, c_mhe, compiled = mpc.stages(model, frame)
-    assert compiled and list(tmp_path.glob("casadi/*.so"))
+    assert compiled and list(mpc.cache_dir().glob("qballx4_stages-*.so"))
     got = [np.array(v) for v in c_mpc(x, u, a, 0.1)] + [np.array(c_mhe(x, u, a, 0.1)[2])]
     for g, r in zip(got, ref):
         assert np.allclose(g, r, rtol=1e-12, atol=1e-12 * (1 + np.abs(r).max()))
