@@ -266,8 +266,10 @@ def test_vector_environments_step_as_the_single_ones_do(mode):
 def test_docs_gym_lists_every_channel_and_failure_with_its_bounds(repo):
     """docs/gym.md's tables are the environments' declarations: every observation and action with its
     bounds, every failure with its channels and range."""
+    from afcs.gym.slung_load import CH47SlungLoadEnv
+
     text = (repo / "docs" / "gym.md").read_text()
-    for cls in (QballX4HoverEnv, B747RecoverEnv):
+    for cls in (QballX4HoverEnv, B747RecoverEnv, CH47SlungLoadEnv):
         for c in cls.observations:
             assert f"| `{c.name}` | {c.low:.6g} | {c.high:.6g} | {c.unit} |" in text, c.name
         for c, r in zip(cls.actions, cls.residual_bounds):

@@ -220,3 +220,42 @@ def test_a_snatch_peaks_as_a_damped_spring_mass_on_the_slings_stiffness(hover):
     assert expected - weight == pytest.approx(math.sqrt(k_v * mass) * v, rel=0.1)
     coarse = _snatch(hover, mass, v, 400.0)[0]
     assert expected < coarse < 1.05 * expected
+
+
+def test_a_run_in_uneven_pieces_is_the_run_in_one_go_bit_for_bit(hover):
+    """run(..., last=False) leaves the instant reached to the next call: pieces of 7, 1, 0, 13, 40 and
+    the rest of 160 steps, then the last instant alone, give the samples, laws and release of one run."""
+    import pandas as pd
+
+    from afcs.laws.helicopter import PIDPilot
+
+    def flown():
+        pair = _pair(hover, 2000.0)
+        u, s = hover.inputs, hover.state
+        pair.add_law(PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
+                               "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
+                               "theta": s["theta"], "speed": 0.0, "heading": s["psi"], "height": s["h"]}))
+        return pair
+
+    events = [(0.1025, lambda p: p.release("hook1"))]       # between two pilot steps, inside a piece
+    kw = {"record_hz": 50.0, "signals": ("collective", "longitudinal"), "dense_from": 0.2}
+    whole = flown()
+    one = whole.run(0.4, events=events, **kw)
+    pair = flown()
+    frames, done = [], 0
+    for steps in (7, 1, 0, 13, 40, 160 - 61):
+        # an event goes to the call that takes its instant: those not yet taken
+        todo = [e for e in events if e[0] > pair.t - 0.5 * pair.dt]
+        frames.append(pair.run(steps * pair.dt, events=todo, last=False, **kw).timeseries)
+        done += steps
+        assert pair.t == done * pair.dt                  # it rests where the piece ended, untaken
+        assert not len(frames[-1]) or frames[-1]["t"].iloc[-1] < pair.t
+    frames.append(pair.run(0.0, **kw).timeseries)
+    pieces = pd.concat(frames, ignore_index=True)
+    assert pair.t == whole.t == 160 * pair.dt
+    assert one.broken == pair.broken and one.broken["front-left"] == pytest.approx(0.1025, abs=pair.dt)
+    assert list(pieces.columns) == list(one.timeseries.columns) and len(pieces) == len(one.timeseries)
+    assert np.array_equal(pieces.to_numpy(), one.timeseries.to_numpy())     # bit for bit
+    # a run started anew after a finished one takes its first instant again (as before pieces existed)
+    again = pair.run(0.0, **kw)
+    assert again.timeseries["t"].iloc[0] == pair.t

@@ -16,6 +16,12 @@ A subclass declares the task (docs/gym.md lists them):
 * ``control_hz``, ``episode_s``;
 * ``_build()``: a fresh Simulation and its baseline laws for an episode;
 * ``_reward(values, action)``: the reward terms (a dict, summed).
+
+How an episode's model is driven is four hooks, a Simulation's by default:
+``_add_law``, ``_schedule`` (the drawn failure), ``_start`` (the run, its
+steps per env step, the observations' reader) and ``_result``; the CH-47
+with its slung load (:mod:`afcs.gym.slung_load`) overrides them for its
+coupled pair.
 """
 
 from __future__ import annotations

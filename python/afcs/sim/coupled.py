@@ -20,6 +20,7 @@ Sketch::
     pair = CoupledSimulation(heli, load, suspension(2))
     pair.hang_load()                       # the load in static equilibrium below
     result = pair.run(10.0)                # -> CoupledResult
+    piece = pair.run(0.02, last=False)     # or in pieces: the instant reached is the next call's
 """
 
 from __future__ import annotations
@@ -157,6 +158,10 @@ class CoupledSimulation:
         self.broken = {}
         self.lead = 0.5 * self.dt
         self.t = 0.0
+        # pieces of one run (run(..., last=False)): the instant the pair rests at is step `_phase` of
+        # the run that began at `_origin` (s), so that the laws, samples and times of a run in pieces
+        # are those of the run in one go
+        self._origin, self._phase = 0.0, 0
         self._laws = []
         self._started = False
         # Adams-Bashforth 3 for every state of both bodies: JSBSim's default
@@ -303,8 +308,27 @@ class CoupledSimulation:
         if not found:
             raise AfcsError(f"no sling hangs on {hook!r}")
 
-    def run(self, duration, record_hz=50.0, events=(), signals=(), dense_from=None):
+    def cut(self, sling):
+        """A sling fails (e.g. ``"front-left"``): it goes slack from now on, the others on its hook hold."""
+        for k, s in enumerate(self.slings):
+            if s.name == sling:
+                self.active[k] = 0.0
+                self.broken.setdefault(s.name, self.t)
+                return
+        raise AfcsError(f"no sling {sling!r}; slings: {', '.join(s.name for s in self.slings)}")
+
+    def run(self, duration, record_hz=50.0, events=(), signals=(), dense_from=None, last=True):
         """Step both bodies for `duration` s; `events` are ``(t, callable(pair))``.
+
+        The run takes the instants from the one the pair rests at to the one
+        `duration` later, both ends included (events, law steps, a sample at
+        each recorded instant). With ``last=False`` it leaves the last one to
+        the next call: the pair rests there, its events, law steps and sample
+        still to come, and a caller may read the state and change a law's
+        inputs (a learning environment sets its action so). Pieces run so,
+        then a call with ``last=True`` (``duration=0`` takes the last instant
+        alone), give the run in one go bit for bit: the laws and samples keep
+        their phase, the times their origin.
 
         Parameters
         ----------
@@ -322,10 +346,18 @@ class CoupledSimulation:
             snatching taut loads the helicopter for a few hundredths of a
             second, shorter than the interval of a 50 Hz record, and its peak
             tension and load factor fall between the samples.
+        last : bool
+            Take the instant reached (True, the default: the run ends there;
+            a further call starts its own run at that instant, taking it
+            again), or leave it to the next call (False: a piece of a run).
+            An event is taken by the call that takes its instant: pass it to
+            that call.
 
         Returns
         -------
         CoupledResult
+            The samples of this call; :attr:`t` is the instant the pair rests
+            at (where a condition stopped it, if one did).
         """
         self.heli.initialize()
         self.load.initialize()
@@ -335,7 +367,9 @@ class CoupledSimulation:
         pending = sorted(events, key=lambda e: e[0])
         bound = [self.heli._bind(name) for name in signals]
         rows, reason = [], "completed"
-        t0 = self.t
+        if self._phase == 0:
+            self._origin = self.t
+        t0, k0 = self._origin, self._phase
         if not self._started:
             from .simulation import Simulation
 
@@ -345,13 +379,15 @@ class CoupledSimulation:
                     coupled(self)
             self._started = True
             for law, _, meas, _ in self._laws:
-                law.reset(t0, {b.name: b.read() for b in meas})
+                law.reset(self.t, {b.name: b.read() for b in meas})
         checks = self._checks()
         watch = [w for _, ws, _ in checks for w in ws]
         f = self.heli.fdm
         try:
-            for k in range(n + 1):
+            for k in range(k0, k0 + n + 1):
                 t = self.t = t0 + k * self.dt
+                if k == k0 + n and not last:
+                    break
                 while pending and pending[0][0] <= t + 0.5 * self.dt:
                     pending.pop(0)[1](self)
                 for law, div, meas, cmds in self._laws:
@@ -375,7 +411,7 @@ class CoupledSimulation:
                 if stop:
                     reason = stop
                     break
-                if k == n:
+                if k == k0 + n:
                     break
                 self.heli.fdm.run()
                 self.load.fdm.run()
@@ -385,7 +421,31 @@ class CoupledSimulation:
                 exc.partial_result = CoupledResult(self._frame(rows, signals),
                                                    f"error: {type(exc).__name__}: {exc}", dict(self.broken))
             raise
+        # a piece's end is where the next call starts; a finished run's, or a stopped one's, starts anew
+        self._phase = k0 + n if reason == "completed" and not last else 0
         return CoupledResult(self._frame(rows, signals), reason, dict(self.broken))
+
+    def check(self):
+        """The first condition of either body that fires at the instant the pair rests at, as
+        ``"body: reason"``, or None.
+
+        For a caller running pieces (``run(..., last=False)``) that must know
+        at once whether the instant reached ends the run: the sample there
+        is the next call's.
+        """
+        return self._check(self._checks(), self.t)
+
+    def states(self):
+        """Both bodies' states at the instant the pair rests at, ``(helicopter, load)``.
+
+        Returns
+        -------
+        tuple
+            For each body: position (NED from the helicopter's start, m),
+            Euler angles (rad), body velocity (m/s), body rates (rad/s).
+        """
+        ref = self._reference()
+        return _state(self.heli.fdm, ref), _state(self.load.fdm, ref)
 
     def _frame(self, rows, signals):
         """The recorded rows as the time-history table of :class:`CoupledResult`."""
