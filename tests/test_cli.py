@@ -100,6 +100,56 @@ def test_bench_json():
     assert data["cli_start_s"] > 0 and "scenarios" not in data
 
 
+
+def test_bench_gym_json():
+    """afcs bench --gym: every env in both action modes, its JSBSim steps/s what its env steps/s say, its ratio
+    what the two speeds say; gymnasium-jsbsim's env at the B747 env's rates, or its absence reported."""
+    import importlib.util
+
+    from afcs.bench import GYM_JSBSIM_MISSING
+    from afcs.gym import ENVIRONMENTS
+
+    p = afcs("bench", "--gym", "--json", "--duration", "2", "--repeat", "2")
+    assert p.returncode == 0, p.stderr
+    data = json.loads(p.stdout)
+    assert set(data) == {"rows", "repeat", "skipped", "gymnasium_jsbsim", "simulated_s"}
+    assert data["repeat"] == 2 and data["simulated_s"] == 2.0
+    rows = {(r["env"], r["mode"]): r for r in data["rows"]}
+    rates = {"afcs/QballX4-Hover-v0": (400.0, 50.0), "afcs/B747-Recover-v0": (120.0, 10.0),
+             "afcs/CH47-SlungLoad-v0": (400.0, 50.0)}
+    assert set(rates) == set(ENVIRONMENTS)
+    for env_id in ENVIRONMENTS:               # each measured in both modes
+        assert {m for (e, m) in rows if e == env_id} == {"direct", "residual"}
+    for (env_id, mode), hz in ((k, rates[k[0]]) for k in rows if k[0] in rates):
+        r = rows[env_id, mode]
+        assert (r["jsbsim_hz"], r["agent_hz"]) == pytest.approx(hz)
+    for r in data["rows"]:
+        per = r["jsbsim_steps_per_env_step"]
+        assert per == round(r["jsbsim_hz"] / r["agent_hz"]) and r["env_steps"] == round(2.0 * r["agent_hz"])
+        assert r["env_steps_per_s"] > 0 and r["raw_steps_per_s"] > 0
+        assert r["jsbsim_steps_per_s"] == pytest.approx(r["env_steps_per_s"] * per)
+        assert r["ratio_to_raw"] == pytest.approx(r["jsbsim_steps_per_s"] / r["raw_steps_per_s"])
+        assert r["env_overhead_us"] == pytest.approx(1e6 * (1 / r["env_steps_per_s"] - per / r["raw_steps_per_s"]))
+        assert r["make_ms"] >= 0 and r["first_reset_cold_ms"] > 0 and r["first_reset_ms"] > 0 and r["reset_ms"] > 0
+    theirs = [r for r in data["rows"] if r["package"] == "gymnasium-jsbsim"]
+    if importlib.util.find_spec("gymnasium_jsbsim") is not None:
+        (r,) = theirs
+        assert data["gymnasium_jsbsim"] and GYM_JSBSIM_MISSING not in data["skipped"]
+        b747 = rows["afcs/B747-Recover-v0", "direct"]      # compared at the same JSBSim and agent rates
+        assert (r["jsbsim_hz"], r["agent_hz"], r["jsbsim_steps_per_env_step"]) == pytest.approx(
+            (b747["jsbsim_hz"], b747["agent_hz"], b747["jsbsim_steps_per_env_step"]))
+    else:
+        assert not theirs and data["gymnasium_jsbsim"] is None and GYM_JSBSIM_MISSING in data["skipped"]
+    # where it does not import, the rest runs and its absence is said (here: its import blocked)
+    code = ("import sys; sys.modules['gymnasium_jsbsim'] = None; from afcs.cli import main; "
+            "sys.exit(main(['bench', '--gym', '--json', '--duration', '1', '--repeat', '1']))")
+    q = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
+    assert q.returncode == 0, q.stderr
+    data = json.loads(q.stdout)
+    assert data["gymnasium_jsbsim"] is None and GYM_JSBSIM_MISSING in data["skipped"]
+    assert {r["package"] for r in data["rows"]} == {"afcs"} and data["rows"][0]["first_reset_ms"] is None
+
+
 def test_the_trim_anchor_is_fgtrim_where_it_can_work(capfd):
     """afcs bench --trim's anchor: FGTrim trims JSBSim's bundled B747 at our cruise condition (it cannot drive
     our models, which have no JSBSim engines), and its iteration report stays off stdout (--json)."""

@@ -673,3 +673,228 @@ def bench_b747(scenario="recover-nominal", repeat=3):
         closed = min(closed, spent["cpu"] / n)
     return {"scenario": scenario, "steps": n, "closed_loop_us_per_step": 1e6 * closed,
             "raw_us_per_step": 1e6 * raw_best, "ratio": raw_best / closed, "repeat": repeat}
+
+
+#: gymnasium-jsbsim's environment beside ours: its heading and altitude hold on its transport (the A320), the
+#: task and airframe closest to the B747 env's cruise hold; no FlightGear output.
+GYM_JSBSIM_ID = "JSBSim-HeadingControlTask-A320-Shaping.STANDARD-NoFG-v0"
+#: Its agent rate, Hz, set to the B747 env's (its default is 5 Hz).
+GYM_JSBSIM_AGENT_HZ = 10
+#: Its JSBSim rate for the comparison, Hz: the B747 env's (its default is 60 Hz).
+GYM_JSBSIM_SIM_HZ = 120
+GYM_JSBSIM_MISSING = "gymnasium-jsbsim not installed (pip install gymnasium-jsbsim)"
+
+
+@dataclass(frozen=True)
+class GymBenchResult:
+    """Env steps per second of the Gymnasium environments, against raw JSBSim on the same model.
+
+    Attributes
+    ----------
+    rows : list of dict
+        Per environment and action mode: ``package`` (``"afcs"`` or ``"gymnasium-jsbsim"``), ``env``
+        (its id), ``mode`` (``"direct"``, ``"residual"``: ``residual_to="baseline"``, or ``"task"``: the
+        other package's own actions), ``jsbsim_hz`` and ``agent_hz`` (as measured on the environment:
+        JSBSim's time step and the JSBSim steps of an env step), ``jsbsim_steps_per_env_step``, ``fdms``
+        (JSBSim FGFDMExecs a JSBSim step steps: 2 for the CH47 and its container, whose raw run steps both),
+        ``env_steps`` (of a timed run), ``episodes_ended`` (in the fastest run: episodes that ended
+        inside it and were reset, their resets untimed there), ``env_steps_per_s``,
+        ``jsbsim_steps_per_s`` (env steps/s times JSBSim steps an env step), ``raw_steps_per_s``
+        (the environment's own JSBSim FGFDMExec stepped alone the same number of times from a reset),
+        ``ratio_to_raw`` (JSBSim steps/s in the env over raw: 1 when the env costs nothing),
+        ``env_overhead_us`` (CPU microseconds an env step adds to its JSBSim steps), ``make_ms``
+        (gymnasium.make), ``first_reset_cold_ms`` (the first reset of the first instance in this process:
+        imports, numba's cache, the trim), ``first_reset_ms`` (a new instance's first reset, fastest of
+        the repeats after the first: the trim, the model's load) and ``reset_ms`` (a later seeded reset of
+        the same instance, what an RL loop pays an episode: fastest of the repeats' medians). CPU time.
+    repeat : int
+    skipped : list of str
+        Environments not measured, and why (gymnasium-jsbsim not installed; an env whose module does not
+        import).
+    gymnasium_jsbsim : str or None
+        gymnasium-jsbsim's version, None when it is not installed.
+    """
+
+    rows: list
+    repeat: int
+    skipped: list
+    gymnasium_jsbsim: str | None
+
+    def to_dict(self):
+        return {"rows": self.rows, "repeat": self.repeat, "skipped": list(self.skipped),
+                "gymnasium_jsbsim": self.gymnasium_jsbsim}
+
+
+def _ms(t0):
+    return 1000.0 * (time.process_time() - t0)
+
+
+def _gym_case_afcs(env_id, residual, seed):
+    """``(make, first reset, env, JSBSim dt, JSBSim steps per env step, raw stepper)`` of one of ours."""
+    import gymnasium as gym
+
+    t0 = time.process_time()
+    env = gym.make(env_id, residual_to=residual)
+    make = _ms(t0)
+    t0 = time.process_time()
+    env.reset(seed=seed)
+    first = _ms(t0)
+    u = env.unwrapped
+    return make, first, env, u._sim.dt, u._steps, lambda: _raw_stepper(u._sim)
+
+
+def _raw_stepper(sim):
+    """``(step, fdms)``: one JSBSim step of a Simulation's FGFDMExec, or of both of a coupled pair's (the CH47
+    and its container: its slings' forces, the pair's own, left out), and how many FGFDMExecs that is."""
+    if hasattr(sim, "fdm"):
+        return sim.fdm.run, 1
+    runs = [sim.heli.fdm.run, sim.load.fdm.run]
+
+    def step():
+        for run in runs:
+            run()
+    return step, len(runs)
+
+
+@contextlib.contextmanager
+def _gym_jsbsim_rate(hz):
+    """gymnasium-jsbsim's JSBSim rate set to `hz` for the environments made and first reset inside.
+
+    Its rate is a module constant (``gymnasium_jsbsim.constants.JSBSIM_DT_HZ``, 60 Hz) that its
+    environment reads when it is made (the JSBSim steps of an agent step) and on its first reset (the
+    FGFDMExec's time step); it is put back after.
+    """
+    from gymnasium_jsbsim import constants
+
+    saved = constants.JSBSIM_DT_HZ
+    constants.JSBSIM_DT_HZ = hz
+    try:
+        yield
+    finally:
+        constants.JSBSIM_DT_HZ = saved
+
+
+def _gym_case_gym_jsbsim(env_id, seed):
+    """The same for gymnasium-jsbsim's environment at :data:`GYM_JSBSIM_SIM_HZ`."""
+    import gymnasium as gym
+
+    import gymnasium_jsbsim  # noqa: F401  (registers its environments)
+
+    with _quiet_stdout(), _gym_jsbsim_rate(GYM_JSBSIM_SIM_HZ):
+        t0 = time.process_time()
+        env = gym.make(env_id, agent_interaction_freq=GYM_JSBSIM_AGENT_HZ)
+        make = _ms(t0)
+        t0 = time.process_time()
+        env.reset(seed=seed)
+        first = _ms(t0)
+    u = env.unwrapped
+    fdm = u.sim.jsbsim
+    return make, first, env, fdm.get_delta_t(), u.sim_steps_per_agent_step, lambda: (fdm.run, 1)
+
+
+def _gym_run(case, env_steps, seed, resets):
+    """One timed run of a case: made, first reset, `env_steps` seeded random actions, `resets` more resets,
+    then raw JSBSim on the env's own FGFDMExec from a reset. CPU time; resets are timed apart."""
+    import statistics
+
+    make, first, env, dt, per, raw_of = case()
+    env.action_space.seed(seed)
+    actions = [env.action_space.sample() for _ in range(env_steps)]   # drawn before the clock starts
+    step, spent, ended, reset_ms = env.step, 0.0, 0, []
+    t0 = time.process_time()
+    for a in actions:
+        _, _, terminated, truncated, _ = step(a)
+        if terminated or truncated:
+            spent += time.process_time() - t0
+            t1 = time.process_time()
+            env.reset(seed=seed + 1 + ended)
+            reset_ms.append(_ms(t1))
+            ended += 1
+            t0 = time.process_time()
+    spent += time.process_time() - t0
+    for k in range(resets):
+        t1 = time.process_time()
+        env.reset(seed=seed + 1 + ended + k)
+        reset_ms.append(_ms(t1))
+    env.reset(seed=seed)
+    run, fdms = raw_of()
+    n = env_steps * per
+    t0 = time.process_time()
+    for _ in range(n):
+        run()
+    raw = n / (time.process_time() - t0)
+    env.close()
+    return {"jsbsim_hz": 1.0 / dt, "agent_hz": 1.0 / (dt * per), "jsbsim_steps_per_env_step": per, "fdms": fdms,
+            "env_steps": env_steps, "episodes_ended": ended, "env_steps_per_s": env_steps / spent,
+            "raw_steps_per_s": raw, "make_ms": make, "first_reset_ms": first,
+            "reset_ms": statistics.median(reset_ms)}
+
+
+def bench_gym(duration=30.0, repeat=3, seed=0, resets=5):
+    """Env steps per second of our Gymnasium environments, and of gymnasium-jsbsim's if it is installed.
+
+    Each of our environments (afcs.gym: direct actions and ``residual_to="baseline"``) and
+    gymnasium-jsbsim's :data:`GYM_JSBSIM_ID` (its JSBSim at 120 Hz and its agent at 10 Hz, like our B747
+    env) is made with ``gymnasium.make``, reset with a seed and stepped with the seeded random actions of
+    its action space for `duration` simulated seconds (episodes that end are reset, seeded, off the clock);
+    then reset `resets` times more; then its own JSBSim FGFDMExec, from a reset, is stepped alone as many
+    times as the env stepped it: raw JSBSim on the same model. The cases take turns `repeat` times and
+    each measure's fastest is kept: on a shared machine one JSBSim step's cost moves by a third from one
+    second to the next. CPU time (``time.process_time``).
+
+    Returns
+    -------
+    GymBenchResult
+    """
+    import functools
+    import importlib
+    from importlib import metadata
+
+    from .gym import ENVIRONMENTS      # registers ours
+    from .sim import simulation  # noqa: F401  (sets JSBSIM_DEBUG before an FGFDMExec is made)
+
+    cases, skipped = [], []
+    for env_id, entry in ENVIRONMENTS.items():
+        module, _, cls_name = entry.partition(":")
+        cls = getattr(importlib.import_module(module), cls_name)
+        for mode, residual in (("direct", None), ("residual", "baseline")):
+            cases.append(("afcs", env_id, mode, cls.control_hz,
+                          functools.partial(_gym_case_afcs, env_id, residual, seed)))
+    try:
+        version = metadata.version("gymnasium-jsbsim")
+        import gymnasium_jsbsim  # noqa: F401
+    except (metadata.PackageNotFoundError, ImportError):
+        version = None
+        skipped.append(GYM_JSBSIM_MISSING)
+    else:
+        cases.append(("gymnasium-jsbsim", GYM_JSBSIM_ID, "task", float(GYM_JSBSIM_AGENT_HZ),
+                      functools.partial(_gym_case_gym_jsbsim, GYM_JSBSIM_ID, seed)))
+    best = {}
+    for _ in range(repeat):
+        for package, env_id, mode, agent_hz, case in cases:
+            key = (package, env_id, mode)
+            run = _gym_run(case, max(1, int(round(duration * agent_hz))), seed, resets)
+            if key not in best:
+                best[key] = dict(run, first_reset_cold_ms=run["first_reset_ms"], first_reset_ms=math.inf)
+                continue
+            b = best[key]
+            if run["env_steps_per_s"] > b["env_steps_per_s"]:
+                b["env_steps_per_s"], b["episodes_ended"] = run["env_steps_per_s"], run["episodes_ended"]
+            b["raw_steps_per_s"] = max(b["raw_steps_per_s"], run["raw_steps_per_s"])
+            for k in ("make_ms", "first_reset_ms", "reset_ms"):
+                b[k] = min(b[k], run[k])
+    rows = []
+    for (package, env_id, mode), b in best.items():
+        per = b["jsbsim_steps_per_env_step"]
+        jsb = b["env_steps_per_s"] * per
+        rows.append({"package": package, "env": env_id, "mode": mode, "jsbsim_hz": b["jsbsim_hz"],
+                     "agent_hz": b["agent_hz"], "jsbsim_steps_per_env_step": per, "fdms": b["fdms"],
+                     "env_steps": b["env_steps"],
+                     "episodes_ended": b["episodes_ended"], "env_steps_per_s": b["env_steps_per_s"],
+                     "jsbsim_steps_per_s": jsb, "raw_steps_per_s": b["raw_steps_per_s"],
+                     "ratio_to_raw": jsb / b["raw_steps_per_s"],
+                     "env_overhead_us": 1e6 * (1.0 / b["env_steps_per_s"] - per / b["raw_steps_per_s"]),
+                     "make_ms": b["make_ms"], "first_reset_cold_ms": b["first_reset_cold_ms"],
+                     "first_reset_ms": b["first_reset_ms"] if repeat > 1 else math.nan,
+                     "reset_ms": b["reset_ms"]})
+    return GymBenchResult(rows, repeat, skipped, version)

@@ -666,8 +666,43 @@ def _recover_comparison(table, out):
 
 
 def cmd_bench(args):
-    from .bench import (FGTRIM_CANNOT, bench, bench_b747, bench_campaign, bench_ftc, bench_nav, bench_nmpc,
-                        bench_scenarios, bench_trim, cli_start)
+    from .bench import (FGTRIM_CANNOT, bench, bench_b747, bench_campaign, bench_ftc, bench_gym, bench_nav,
+                        bench_nmpc, bench_scenarios, bench_trim, cli_start)
+
+    if args.gym:
+        seconds = args.duration
+        res = bench_gym(duration=seconds, repeat=args.repeat or 3)
+        if args.json:
+            print(json.dumps(_jsonable({**res.to_dict(), "simulated_s": seconds}), indent=2))
+            return 0
+        print(f"Gymnasium environments, {seconds:g} simulated s a run of seeded random actions (episodes that end "
+              f"are reset, seeded, off the clock); CPU time, fastest of {res.repeat} runs taking turns")
+        print(f"{'package':<17} {'env':<24} {'mode':<8} {'JSBSim Hz':>9} {'agent Hz':>8} {'env steps/s':>11} "
+              f"{'JSBSim steps/s':>14} {'raw steps/s':>11} {'ratio to raw':>12} {'overhead us':>11} "
+              f"{'1st reset ms':>12} {'new env ms':>10} {'reset ms':>8}")
+        for r in res.rows:
+            env = r["env"] if r["package"] == "afcs" else r["env"].replace("-Shaping.STANDARD-NoFG-v0", "")[7:]
+            new_env = "-" if r["first_reset_ms"] is None or not math.isfinite(r["first_reset_ms"]) \
+                else f"{r['first_reset_ms']:.1f}"
+            print(f"{r['package']:<17} {env[:24]:<24} {r['mode']:<8} {r['jsbsim_hz']:9.0f} {r['agent_hz']:8.0f} "
+                  f"{r['env_steps_per_s']:11.0f} {r['jsbsim_steps_per_s']:14.0f} {r['raw_steps_per_s']:11.0f} "
+                  f"{r['ratio_to_raw']:12.2f} {r['env_overhead_us']:11.0f} {r['first_reset_cold_ms']:12.1f} "
+                  f"{new_env:>10} {r['reset_ms']:8.2f}")
+        theirs = ", ".join(r["env"] for r in res.rows if r["package"] != "afcs")
+        print("mode: direct = the action is the commands; residual = residual_to='baseline', added to the baseline "
+              "laws' commands" + (f"; task = gymnasium-jsbsim's own actions ({theirs})" if theirs else ""))
+        print("JSBSim Hz, agent Hz: as measured on the env (its FGFDMExec's time step; JSBSim steps an env step)")
+        print("env steps/s: env.step calls a CPU second; JSBSim steps/s: that times the JSBSim steps of an env step")
+        print("raw steps/s: the env's own FGFDMExec (the CH47's: both, its and its container's) stepped alone "
+              "(fdm.run) from a reset, as many steps; ratio to "
+              "raw: JSBSim steps/s over raw (1: the env costs nothing); overhead us: CPU an env step adds to its "
+              "JSBSim steps")
+        print("1st reset ms: the first reset of the first env of its kind in this process (imports, numba's cache, "
+              "the trim); new env ms: a new env's first reset (fastest after the first run); reset ms: a later "
+              "seeded reset, what an RL loop pays an episode (median)")
+        for why in res.skipped:
+            print(f"skipped: {why}")
+        return 0
 
     if args.pyins:
         from .nav.compare import compare_with_pyins
@@ -1354,7 +1389,12 @@ def build_parser():
                    help="RECOVER fault-tolerant laws: law step time and runs against real time (200 s runs)")
     s.add_argument("--repeat", type=_number(1, 10000, integer=True), default=None,
                    help="with --trim: trims per condition, median reported (default 20); with --b747: pairs of "
-                        "runs, the fastest of each side kept (default 3)")
+                        "runs, the fastest of each side kept (default 3); with --gym: runs of each env taking "
+                        "turns, the fastest kept (default 3)")
+    s.add_argument("--gym", action="store_true",
+                   help="env steps/s of the Gymnasium environments (afcs.gym, direct and residual) against raw "
+                        "JSBSim, beside gymnasium-jsbsim's at the same JSBSim rate if installed (--duration: "
+                        "simulated s a run, default 30)")
     s.add_argument("--b747", action="store_true",
                    help="the B747RECOVER's closed loop (recover-nominal) against raw JSBSim from the same trim")
     s.add_argument("--nmpc", action="store_true",

@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 from ..validation import check_numbers
 from .base import Law, vector_step_of
-from .pid import PID, PIDGains
+from .pid import PIDGains
 from .references import Waypoints
 
 _KERNELS = None
