@@ -211,6 +211,8 @@ class AfcsEnv(gym.Env):
         self._cmd_low = np.array([c.low for c in self.actions])
         self._cmd_high = np.array([c.high for c in self.actions])
         self._action = [0.0] * len(self.actions)
+        self._obs_names = tuple(c.name for c in self.observations)
+        self._act_names = tuple(c.name for c in self.actions)
         self._run = None
         self._sim = None
 
@@ -330,15 +332,17 @@ class AfcsEnv(gym.Env):
 
     def _observe(self):
         raw = self._read()
-        values = dict(zip((c.name for c in self.observations), raw))
-        obs = np.clip(np.array(raw, dtype=np.float64), self._obs_low, self._obs_high).astype(np.float32)
+        values = dict(zip(self._obs_names, raw))
+        # clipped in float32 against the space's own float32 bounds: the observation lies in the space
+        obs = np.array(raw, dtype=np.float32)
+        np.maximum(obs, self.observation_space.low, out=obs)
+        np.minimum(obs, self.observation_space.high, out=obs)
         return obs, values
 
     def _info(self, values, reason, terms):
         failure = None if self._failure is None else dict(self._failure)     # a new info every call
         return {"t": self._run.t, "reason": reason, "failure": failure, "reward_terms": terms,
-                "observation_names": tuple(c.name for c in self.observations),
-                "action_names": tuple(c.name for c in self.actions), "values": values}
+                "observation_names": self._obs_names, "action_names": self._act_names, "values": values}
 
     def step(self, action):
         if self._run is None:
@@ -349,7 +353,7 @@ class AfcsEnv(gym.Env):
                                  f"({', '.join(c.name for c in self.actions)})")
         if not np.all(np.isfinite(a)):
             raise ParameterError(f"action {a.tolist()} is not finite")
-        a = np.clip(a, self.action_space.low, self.action_space.high)
+        a = np.minimum(np.maximum(a, self.action_space.low), self.action_space.high)
         self._action[:] = a.tolist()
         reason = self._run.advance(self._steps) or self._run.check()
         self._n += 1

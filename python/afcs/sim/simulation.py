@@ -781,6 +781,12 @@ class Run:
         watch, self._watched = sim._watch(conds)
         self._advance = _compiled_advance(f.run, watch)
         self._quiet, self._always = _compiled_quiet(conds, rec["index"])
+        # the same test on the signals now (Run.check): a row of just the conditions' signals
+        now = list(dict.fromkeys([n for n, _ in self._cond_cols] +
+                                 [k for c in conds for k in (c.sample_envelope() or {})]))
+        read = _compiled_list([(b.get, b.scale, b.offset) for b in (sim._bind(n) for n in now)])
+        quiet_now, _ = _compiled_quiet(conds, {n: i for i, n in enumerate(now)})
+        self._quiet_now = lambda: quiet_now(read())
         self._base = math.gcd(self._rec_div, *[div for _, div, _, _, _ in sim._laws])
 
     def _sample(self, t):
@@ -908,6 +914,8 @@ class Run:
         """
         if self.reason is not None:
             return self.reason
+        if not self._always and self._quiet_now():
+            return None                   # every signal inside every condition's envelope
         getters = self._rec["getters"]
         values = {n: getters[j - 1][0]() * getters[j - 1][1] + getters[j - 1][2] for n, j in self._cond_cols}
         reason = next((m for m in (c.check(self.t, values) for c in self._conds) if m), None)
