@@ -276,3 +276,22 @@ def test_docs_gym_lists_every_channel_and_failure_with_its_bounds(repo):
             assert f"| `{c.name}` | {c.low:.6g} | {c.high:.6g} | +-{r:g} | {c.unit} |" in text, c.name
         for f in cls.failures:
             assert f"| `{f.name}` |" in text and all(f"`{ch}`" in text for alt in f.channels for ch in alt)
+
+
+def test_a_failure_distribution_of_one_s_own_is_drawn_and_checked_against_the_declared_channels():
+    """failures= takes a FailureMode of the caller's: drawn from (and fixable by name); its size range must
+    lie within its channels' declared ranges (systems/QballX4-failures.xml: effectiveness 0-1) and its
+    channels must be failure channels of the vehicle, or the constructor refuses it."""
+    from afcs.gym.core import FailureMode
+
+    narrow = FailureMode("rotor4-quarter", (("failures/rotor[4]/effectiveness",),), (0.74, 0.76))
+    env = QballX4HoverEnv(failures=(narrow,))
+    sizes = {env.reset(seed=s)[1]["failure"]["size"] for s in range(10)}
+    assert len(sizes) == 10 and all(0.74 <= v <= 0.76 for v in sizes)
+    assert env.reset(seed=0, options={"failure": "rotor4-quarter", "size": 0.75})[1]["failure"]["size"] == 0.75
+    with pytest.raises(ParameterError, match="outside .*declared range"):
+        QballX4HoverEnv(failures=(FailureMode("overdrive", (("failures/rotor[1]/effectiveness",),), (0.5, 1.2)),))
+    with pytest.raises(UnknownNameError, match="failure channel"):
+        QballX4HoverEnv(failures=(FailureMode("wing", (("failures/wing/lost",),), (0.0, 1.0)),))
+    with pytest.raises(ParameterError, match="size range"):
+        FailureMode("upside-down", (("failures/rotor[1]/effectiveness",),), (0.9, 0.5))

@@ -163,9 +163,11 @@ class AfcsEnv(gym.Env):
         None: the action is the commands themselves. ``"baseline"``: the
         action is added to what the vehicle's baseline laws command; its
         space is the residual's bounds.
-    failures : sequence of str, optional
+    failures : sequence of str or FailureMode, optional
         The failure modes drawn from at reset (default: all of the
-        environment's), or ``()`` for none.
+        environment's), or ``()`` for none. A :class:`FailureMode` of the
+        caller's own (e.g. a narrower size range) is checked against the
+        vehicle's declared failure channels and their ranges.
     no_failure_probability : float
         Probability that an episode has no failure, in [0, 1].
     render_mode : None
@@ -173,6 +175,8 @@ class AfcsEnv(gym.Env):
     """
 
     metadata = {"render_modes": []}
+    #: The vehicle whose failure channels the failure modes set (None: the environment's own kind).
+    vehicle = None
     observations: tuple = ()
     actions: tuple = ()
     residual_bounds: tuple = ()
@@ -189,12 +193,18 @@ class AfcsEnv(gym.Env):
         if not 0.0 <= no_failure_probability <= 1.0:
             raise ParameterError(f"no_failure_probability {no_failure_probability!r} must lie in [0, 1]")
         known = {f.name: f for f in type(self).failures}
-        names = list(known) if failures is None else list(failures)
-        for n in names:
-            if n not in known:
+        modes = []
+        for n in (list(known) if failures is None else list(failures)):
+            if isinstance(n, FailureMode):         # a distribution of the user's own
+                known[n.name] = n
+                modes.append(n)
+            elif n in known:
+                modes.append(known[n])
+            else:
                 raise UnknownNameError("failure", n, sorted(known))
+        self._check_declared(modes)
         self.residual_to, self.render_mode = residual_to, render_mode
-        self.failure_modes = tuple(known[n] for n in names)
+        self.failure_modes = tuple(modes)
         self._known_failures = known
         self.no_failure_probability = float(no_failure_probability)
         lo = np.array([c.low for c in self.observations], dtype=np.float64)
@@ -215,6 +225,26 @@ class AfcsEnv(gym.Env):
         self._act_names = tuple(c.name for c in self.actions)
         self._run = None
         self._sim = None
+
+    def _check_declared(self, modes):
+        """Every mode's channels are the vehicle's failure channels and its size range lies within each
+        one's declared range (systems/<vehicle>-failures.xml), or the mode is refused here, not at a reset."""
+        if self.vehicle is None:
+            return
+        from ..sim.failures import failure_channels
+        from ..vehicles import get_vehicle
+
+        declared = failure_channels(get_vehicle(self.vehicle))
+        for mode in modes:
+            for alt in mode.channels:
+                for ch in alt:
+                    if ch not in declared:
+                        raise UnknownNameError("failure channel", ch, list(declared))
+                    d = declared[ch]
+                    if not d.min <= mode.size[0] <= mode.size[1] <= d.max:
+                        raise ParameterError(f"failure {mode.name!r}: its size range [{mode.size[0]:g}, "
+                                             f"{mode.size[1]:g}] is outside {ch}'s declared range "
+                                             f"[{d.min:g}, {d.max:g}]")
 
     # -- what a subclass provides ---------------------------------------------
     def _build(self):

@@ -78,6 +78,7 @@ class QballX4HoverEnv(AfcsEnv):
         FailureMode("prop-damage", _PROPS, (0.0, 0.5), "one propeller's damage (thrust and torque)"),
         FailureMode("thrust-loss", (("failures/rotors/effectiveness",),), (0.7, 1.0), "all rotors' effectiveness"),
     )
+    vehicle = "QballX4"
     failure_time = (1.0, 5.0)
     control_hz = 50.0
     episode_s = 10.0

@@ -90,6 +90,7 @@ class B747RecoverEnv(AfcsEnv):
                                     "failures/wing-right/leading-edge-damage"),),
                     (1.0, 1.0), "Flight 1862: engines 3 and 4, hydraulics 3 and 4, right-wing damage", values=(1.0,)),
     )
+    vehicle = "B747RECOVER"
     failure_time = (5.0, 15.0)
     control_hz = 10.0
     episode_s = 60.0
