@@ -230,10 +230,10 @@ class AeroModelIdentification:
         R, r = self.R, self.r
         R *= lam
         R += self._R0f
-        R += np.outer(phi, phi)
+        R += phi[:, None] * phi
         r *= lam
         r += self._r0f
-        r += np.outer(phi, out)
+        r += phi[:, None] * out
         if self.updates % self.s.solve_every == 0:
             _, theta, info = _dposv(R, r)
             if info == 0:

@@ -25,6 +25,19 @@ from ..errors import ParameterError
 from ..validation import check_numbers
 
 
+_KERNELS = None
+
+
+def _kernels():
+    """The compiled monitor step (:mod:`afcs.fdd.kernels`), imported on first use."""
+    global _KERNELS
+    if _KERNELS is None:
+        from . import kernels
+
+        _KERNELS = kernels
+    return _KERNELS
+
+
 @dataclass(frozen=True)
 class MonitorSettings:
     """Thresholds of :class:`EffectorMonitor`.
@@ -92,8 +105,8 @@ class EffectorMonitor:
         self._lag_steps = np.array([int(round(s.delay / self.dt)) for s in sets])
         self._depth = int(self._lag_steps.max()) + 1
         self._a = 1.0 - np.exp(-self.lag * self.dt)
-        self._cols = np.arange(self.n)
         self._confirm_eps = self.confirm - 1e-9
+        self._rate_dt = self.rate * self.dt
         self.reset(np.zeros(self.n))
 
     def reset(self, position):
@@ -115,23 +128,10 @@ class EffectorMonitor:
             Failed surfaces (latched).
         """
         self.t += self.dt
-        lim = self.rate * self.dt * power
-        step = np.minimum(np.maximum(self._a * (command - self.expected), -lim), lim)
-        self.expected = self.expected + step
-        self._k = k = (self._k + 1) % self._depth
-        self._hist[k] = self.expected
-        seen = self._hist[(k - self._lag_steps) % self._depth, self._cols]
-        off = (np.abs(position - seen) > self.threshold) & (power > 0)
-        self.timer = np.where(off, self.timer + self.dt, 0.0)
-        new = (self.timer >= self._confirm_eps) & ~self.failed
-        if new.any():
-            self.failed_at[new] = self.t
-            self.failed |= new
-        # a failed surface's expectation follows its measurement (it no longer tells anything)
-        out = self.failed | (power <= 0)
-        if out.any():
-            self.expected = np.where(out, position, self.expected)
-            self._hist[:, out] = position[out]
+        self._k = _kernels().monitor_update(
+            np.asarray(command, dtype=float), np.asarray(position, dtype=float), np.asarray(power, dtype=float),
+            self._rate_dt, self._a, self.expected, self._hist, self._k, self._lag_steps, self.threshold, self.timer,
+            self.dt, self._confirm_eps, self.failed, self.failed_at, self.t)
         return self.failed
 
 

@@ -48,6 +48,7 @@ class SecondOrderBank:
         b = np.array([0.0, omega * omega])
         m = expm(np.block([[a, b[:, None]], [np.zeros((1, 3))]]) * dt)
         self.ad, self.bd = m[:2, :2], m[:2, 2]
+        self._bd_col = self.bd[:, None]
         self.n = int(n)
         self.x = np.zeros((2, self.n))
 
@@ -57,7 +58,7 @@ class SecondOrderBank:
 
     def step(self, u):
         """Advance one step with input `u`; returns ``(y, ydot)`` (arrays of `n`)."""
-        self.x = self.ad @ self.x + np.outer(self.bd, u)
+        self.x = self.ad @ self.x + self._bd_col * np.asarray(u, dtype=float)   # the outer product bd u'
         return self.x[0], self.x[1]
 
 

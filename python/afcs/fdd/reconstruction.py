@@ -23,8 +23,9 @@ Measurements (9): ``vt, alpha, beta`` of the air-relative velocity
 and curvature are left out (over a few minutes of an approach they act like
 a bias the filter absorbs); gravity is the normal gravity at the latitude.
 
-The kinematics and their Jacobians are written out in NumPy, for speed at
-the law's rate (a test checks the Jacobians against finite differences).
+The kinematics and their Jacobians are written out and compiled
+(:mod:`afcs.fdd.kernels`), for speed at the law's rate (a test checks the
+Jacobians against finite differences).
 """
 
 from __future__ import annotations
@@ -49,93 +50,49 @@ MEASUREMENTS = ("vt", "alpha", "beta", "phi", "theta", "psi", "vn", "ve", "vd")
 INPUTS = ("fx_cg", "fy_cg", "fz_cg", "p", "q", "r")
 
 
-def _rotations(phi, theta, psi):
-    """Body-to-NED rotation C_nb and its derivatives with respect to phi, theta, psi (row-major tuples)."""
-    cf, sf, ct, st, cp, sp = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta), \
-        math.cos(psi), math.sin(psi)
-    cnb = (ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp,
-           ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp,
-           -st, sf * ct, cf * ct)
-    d_phi = (0.0, cf * st * cp + sf * sp, -sf * st * cp + cf * sp,
-             0.0, cf * st * sp - sf * cp, -sf * st * sp - cf * cp,
-             0.0, cf * ct, -sf * ct)
-    d_theta = (-st * cp, sf * ct * cp, cf * ct * cp,
-               -st * sp, sf * ct * sp, cf * ct * sp,
-               -ct, -sf * st, -cf * st)
-    d_psi = (-ct * sp, -sf * st * sp - cf * cp, -cf * st * sp + sf * cp,
-             ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp,
-             0.0, 0.0, 0.0)
-    return cnb, (d_phi, d_theta, d_psi)
+_KERNELS = None
 
 
-def _mv(m, v):
-    """3x3 (row-major tuple) times a 3-vector."""
-    return (m[0] * v[0] + m[1] * v[1] + m[2] * v[2], m[3] * v[0] + m[4] * v[1] + m[5] * v[2],
-            m[6] * v[0] + m[7] * v[1] + m[8] * v[2])
+def _kernels():
+    """The compiled arithmetic (:mod:`afcs.fdd.kernels`), imported on first use (numba is not
+    needed to list the scenarios)."""
+    global _KERNELS
+    if _KERNELS is None:
+        from . import kernels
 
-
-def _mtv(m, v):
-    """Transpose of a 3x3 (row-major tuple) times a 3-vector."""
-    return (m[0] * v[0] + m[3] * v[1] + m[6] * v[2], m[1] * v[0] + m[4] * v[1] + m[7] * v[2],
-            m[2] * v[0] + m[5] * v[1] + m[8] * v[2])
+        _KERNELS = kernels
+    return _KERNELS
 
 
 def _derivative(x, imu, g, jacobian=True):
-    """State derivative and (optionally) its Jacobian (the kinematics of the module docstring)."""
-    u, v, w, phi, theta = x[0], x[1], x[2], x[3], x[4]
-    fx, fy, fz = imu[0] - x[6], imu[1] - x[7], imu[2] - x[8]
-    p, q, r = imu[3] - x[9], imu[4] - x[10], imu[5] - x[11]
-    cf, sf, ct, st = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta)
-    tt = st / ct
-    qs_rc = q * sf + r * cf
-    qc_rs = q * cf - r * sf
-    xdot = np.array([fx - g * st - (q * w - r * v), fy + g * ct * sf - (r * u - p * w),
-                     fz + g * ct * cf - (p * v - q * u), p + qs_rc * tt, qc_rs, qs_rc / ct,
-                     0, 0, 0, 0, 0, 0, 0, 0, 0], dtype=float)
-    if not jacobian:
-        return xdot, None
+    """State derivative and (optionally) its Jacobian (the kinematics of the module docstring).
+
+    Parameters
+    ----------
+    x : numpy.ndarray
+        State (15), :data:`STATES` order, SI.
+    imu : sequence of float
+        Specific force (m/s^2) and body rates (rad/s), :data:`INPUTS` order.
+    g : float
+        Gravity, m/s^2.
+    jacobian : bool
+
+    Returns
+    -------
+    tuple
+        The derivative (15) and d(derivative)/d(state) (15 x 15), or None for it.
+    """
+    xdot = np.empty(15)
     a = np.zeros((15, 15))
-    a[0:6, 0:12] = np.array([
-        [0.0, r, -q, 0.0, -g * ct, 0, -1, 0, 0, 0.0, w, -v],
-        [-r, 0.0, p, g * ct * cf, -g * st * sf, 0, 0, -1, 0, -w, 0.0, u],
-        [q, -p, 0.0, -g * ct * sf, -g * st * cf, 0, 0, 0, -1, v, -u, 0.0],
-        [0, 0, 0, qc_rs * tt, qs_rc / (ct * ct), 0, 0, 0, 0, -1.0, -sf * tt, -cf * tt],
-        [0, 0, 0, -qs_rc, 0.0, 0, 0, 0, 0, 0.0, -cf, sf],
-        [0, 0, 0, qc_rs / ct, qs_rc * st / (ct * ct), 0, 0, 0, 0, 0.0, -sf / ct, -cf / ct]])
-    return xdot, a
-
-
-def _air(x, cnb):
-    """Air-relative body velocity of state `x`."""
-    wb = _mtv(cnb, (x[12], x[13], x[14]))
-    return x[0] - wb[0], x[1] - wb[1], x[2] - wb[2]
+    _kernels().kinematics(np.asarray(x, dtype=float), np.asarray(imu, dtype=float), float(g), xdot, a,
+                          bool(jacobian))
+    return xdot, (a if jacobian else None)
 
 
 def _measurement(x):
-    """Predicted measurements and their Jacobian."""
-    cnb, dc = _rotations(x[3], x[4], x[5])
-    vel, wind = (x[0], x[1], x[2]), (x[12], x[13], x[14])
-    ua, va, wa = _air(x, cnb)
-    uw2 = ua * ua + wa * wa
-    vt2 = uw2 + va * va
-    vt = math.sqrt(vt2)
-    k = 1.0 / (vt2 * math.sqrt(uw2))
-    da = ((ua / vt, va / vt, wa / vt), (-wa / uw2, 0.0, ua / uw2), (-ua * va * k, uw2 * k, -wa * va * k))
-    dw = [_mtv(d, wind) for d in dc]          # d(C_bn w)/d(phi, theta, psi)
-    dv = [_mv(d, vel) for d in dc]            # d(C_nb v)/d(phi, theta, psi)
-    gv = _mv(cnb, vel)
-    h = np.array([vt, math.atan2(wa, ua), math.asin(va / vt), x[3], x[4], x[5], gv[0], gv[1], gv[2]])
-    H = np.zeros((9, 15))
-    rows = []
-    for r in da:
-        att = [-(r[0] * c[0] + r[1] * c[1] + r[2] * c[2]) for c in dw]
-        wnd = [-(r[0] * cnb[3 * j] + r[1] * cnb[3 * j + 1] + r[2] * cnb[3 * j + 2]) for j in range(3)]
-        rows.append(list(r) + att + wnd)
-    H[0:3, 0:6] = np.array([r[:6] for r in rows])
-    H[0:3, 12:15] = np.array([r[6:] for r in rows])
-    H[3, 3] = H[4, 4] = H[5, 5] = 1.0
-    H[6:9, 0:3] = np.array(cnb).reshape(3, 3)
-    H[6:9, 3:6] = np.array(dv).T
+    """Predicted measurements (9, :data:`MEASUREMENTS` order, SI) of state `x` and their Jacobian (9 x 15)."""
+    h, H = np.empty(9), np.zeros((9, 15))
+    _kernels().measurement(np.asarray(x, dtype=float), h, H)
     return h, H
 
 
@@ -273,6 +230,9 @@ class FlightPathReconstruction:
                                    s.attitude_noise, s.velocity_noise, s.velocity_noise, s.velocity_noise]) ** 2)
         self.x = np.zeros(15)
         self.P = np.eye(15)
+        # work arrays of update(), filled by the compiled kinematics (the Jacobians' zeros stay)
+        self._imu, self._k1, self._k2, self._c = np.zeros(6), np.zeros(15), np.zeros(15), np.zeros(9)
+        self._A, self._h, self._H = np.zeros((15, 15)), np.zeros(9), np.zeros((9, 15))
 
     def reset(self, m):
         """Initialise from one set of measurements `m` (signal name -> SI)."""
@@ -298,14 +258,18 @@ class FlightPathReconstruction:
         -------
         Reconstruction
         """
-        imu = [m[n] for n in INPUTS]
-        d, x0 = self.dt, self.x
-        k1, A = _derivative(x0, imu, self.g)
-        k2, _ = _derivative(x0 + d * k1, imu, self.g, jacobian=False)
+        kern = _kernels()
+        imu = self._imu
+        imu[:] = [m[n] for n in INPUTS]
+        d, x0, g = self.dt, self.x, self.g
+        k1, k2, A = self._k1, self._k2, self._A
+        kern.kinematics(x0, imu, g, k1, A, True)
+        kern.kinematics(x0 + d * k1, imu, g, k2, A, False)
         xp = x0 + 0.5 * d * (k1 + k2)                               # Heun's method
         AP = A @ self.P
         P = self.P + d * (AP + AP.T) + (d * d) * (AP @ A.T) + self.Q   # F P F' with F = I + dt A
-        h, H = _measurement(xp)
+        h, H = self._h, self._H
+        kern.measurement(xp, h, H)
         y = np.array([m[n] for n in MEASUREMENTS]) - h
         y[5] = math.atan2(math.sin(y[5]), math.cos(y[5]))      # heading wraps
         PHt = P @ H.T
@@ -326,12 +290,10 @@ class FlightPathReconstruction:
         P = P - K @ PHt.T
         self.P = 0.5 * (P + P.T)
         self.x = x
-        f = np.array(imu[:3]) - x[6:9]
-        om = np.array(imu[3:]) - x[9:12]
-        ua, va, wa = _air(x, _rotations(x[3], x[4], x[5])[0])
-        vt = math.sqrt(ua * ua + va * va + wa * wa)
-        hx = (vt, math.atan2(wa, ua), math.asin(va / vt))
-        return Reconstruction(x.copy(), f, om, float(hx[0]), float(hx[1]), float(hx[2]), y, nis)
+        f = imu[:3] - x[6:9]
+        om = imu[3:] - x[9:12]
+        vt, alpha, beta = kern.air_data(x, self._c)
+        return Reconstruction(x.copy(), f, om, vt, alpha, beta, y, nis)
 
     def current(self, m, last):
         """Between updates: the IMU in `m` corrected with the latest biases, the rest of `last`.

@@ -114,6 +114,9 @@ class Allocator:
         self._group_rows = [np.array(g, dtype=int) for g in self.priorities]
         self._held_rows = [np.array([i for h in self.priorities[:k] for i in h], dtype=int)
                            for k in range(len(self.priorities))]
+        # the rows attained after each group (those before it and its own), for the next one to hold
+        self._kept_rows = [np.concatenate([h, g]) for h, g in zip(self._held_rows, self._group_rows)]
+        self._effort_key = None
         if self.method == "qp":
             import daqp  # noqa: F401  (fail early if missing)
 
@@ -155,7 +158,7 @@ class Allocator:
         lo, ps = -hi, (pref - mid) / scale
         we = self._ones(n) if effort is None else effort
         if n != self._n:
-            self._n, self._A0, self._sense = n, np.zeros((0, n)), np.zeros(n, dtype=np.int32)
+            self._n, self._A0, self._sense, self._senses = n, np.zeros((0, n)), np.zeros(n, dtype=np.int32), {}
         if self.method == "qp":
             us = self._qp(Bs, vs, lo, hi, ps, we)
         else:
@@ -174,29 +177,38 @@ class Allocator:
         import daqp
 
         n = B.shape[1]
-        W = np.diag(we) * self.effort
+        W, Wpref = self._effort_terms(we, pref)
         # one weighted least-squares QP: enough whenever the whole demand is attainable
         g = self._gamma
         Bw = B * g[:, None]
-        x = self._solve(daqp, 2.0 * (B.T @ Bw + W), -2.0 * (Bw.T @ v + W @ pref), lo, hi)
+        x = self._solve(daqp, 2.0 * (B.T @ Bw + W), -2.0 * (Bw.T @ v + Wpref), lo, hi)
         if x is not None and np.abs(B @ x - v).max() <= 1e-5 * (1.0 + np.abs(v).max()):
             return x
         # otherwise exact priorities: each group's least squares with the groups before it held
         # (to a small slack) at what they attained
         kept = np.zeros(0)
         u = np.clip(pref, lo, hi) if x is None else x
-        Wp = W @ pref
-        for group, held in zip(self._group_rows, self._held_rows):
+        bounds = np.concatenate([hi, np.zeros(self.m)]), np.concatenate([lo, np.zeros(self.m)])
+        for group, held, rows in zip(self._group_rows, self._held_rows, self._kept_rows):
             Bg, vg = B[group], v[group]
-            A = B[held] if held.size else np.zeros((0, n))
             slack = 1e-7 * (1.0 + np.abs(kept))
-            x = self._solve(daqp, 2.0 * (Bg.T @ Bg + W), -2.0 * (Bg.T @ vg + Wp), lo, hi, A,
-                            kept - slack, kept + slack)
+            if held.size:
+                x = self._solve_rows(daqp, 2.0 * (Bg.T @ Bg + W), -2.0 * (Bg.T @ vg + Wpref), B[held],
+                                     bounds, n, kept - slack, kept + slack)
+            else:
+                x = self._solve(daqp, 2.0 * (Bg.T @ Bg + W), -2.0 * (Bg.T @ vg + Wpref), lo, hi)
             if x is None:
                 break
             u = x
-            kept = B[np.concatenate([held, group])] @ u
+            kept = B[rows] @ u
         return u
+
+    def _effort_terms(self, we, pref):
+        """``W = effort diag(we)`` (kept while the weights are the same) and ``W pref``."""
+        key = we.tobytes()
+        if key != self._effort_key:
+            self._effort_key, self._W = key, np.diag(we) * self.effort
+        return self._W, self._W @ pref
 
     def _solve(self, daqp, H, f, lo, hi, A=None, blo=None, bhi=None):
         """DAQP on bounds (and two-sided rows A); None if it does not converge."""
@@ -206,6 +218,20 @@ class Allocator:
         else:
             bu, bl = np.concatenate([hi, bhi]), np.concatenate([lo, blo])
             sense = np.zeros(n + A.shape[0], dtype=np.int32)
+        return self._daqp(daqp, H, f, A, bu, bl, sense)
+
+    def _solve_rows(self, daqp, H, f, A, bounds, n, blo, bhi):
+        """:meth:`_solve` with rows `A` (at most m): `bounds` the bounds followed by m spare entries."""
+        k = n + A.shape[0]
+        bu, bl = bounds[0][:k], bounds[1][:k]
+        bu[n:], bl[n:] = bhi, blo
+        sense = self._senses.get(k)
+        if sense is None:
+            sense = self._senses[k] = np.zeros(k, dtype=np.int32)
+        return self._daqp(daqp, H, f, A, bu, bl, sense)
+
+    @staticmethod
+    def _daqp(daqp, H, f, A, bu, bl, sense):
         x, _, flag, _ = daqp.solve(H, f, A, bu, bl, sense)
         if flag < 1:
             # a nearly singular Hessian (fewer virtual controls than effectors): DAQP's proximal

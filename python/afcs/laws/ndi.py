@@ -58,6 +58,20 @@ from .base import Law
 from .transport import ApproachGuidance, AutopilotSettings
 
 
+_KERNELS = None
+
+
+def _kernels():
+    """The compiled arithmetic (:mod:`afcs.laws.ndi_kernels`), imported on first use: numba is not
+    needed to list the scenarios."""
+    global _KERNELS
+    if _KERNELS is None:
+        from . import ndi_kernels
+
+        _KERNELS = ndi_kernels
+    return _KERNELS
+
+
 def _clip(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
 
@@ -442,6 +456,10 @@ class _FlightPathFTC(Law):
         self._power_idx = [(k, e.power) for k, e in enumerate(eff) if e.power]
         self._limit_idx = [(k, e.limit) for k, e in enumerate(eff) if e.limit]
         self._enable_idx = [(k, e.enable) for k, e in enumerate(eff) if e.enable]
+        self._limit_k = np.array([k for k, _ in self._limit_idx], dtype=np.int64)
+        self._enable_k = np.array([k for k, _ in self._enable_idx], dtype=np.int64)
+        self._limit_v, self._enable_v = np.zeros(len(self._limit_k)), np.zeros(len(self._enable_k))
+        _kernels()                                      # loaded with the law, not at a run's first step
         self._pref = np.array([e.preferred if e.preferred is not None else 0.0 for e in eff])
         self._pref_free = np.array([e.preferred is None for e in eff])
         self._effort = np.array([e.effort for e in eff])
@@ -460,6 +478,8 @@ class _FlightPathFTC(Law):
         self._acts = acts
         self._elevators = [k for k in self.surf if eff[k].name.startswith("elevator")]
         self._projection = None
+        self._eff_cache = {}
+        self._id_values = None          # (theta, the logged identified parameters), made once per theta
         self._id_logs = {name: id_parameter(name, [self.eff[k].name for k in self.surf]) for name in ID_LOGS}
         self.ident = None
         identify = self.s.identification if self.s.identification is not None else self.inversion == "adaptive"
@@ -472,20 +492,17 @@ class _FlightPathFTC(Law):
     # -- helpers ------------------------------------------------------------
     def _limits(self, m, pos, tmax, power):
         """Travel and rate bounds of every effector now (rate windows about `pos`), and its availability."""
-        lo, hi = self._lower.copy(), self._upper.copy()
-        for k, name in self._limit_idx:
-            lim = m[name]
-            lo[k], hi[k] = max(lo[k], -lim), min(hi[k], lim)
-        avail = power > 0.0
-        for k, name in self._enable_idx:
-            if m[name] < 0.5:
-                avail[k] = False
-        step = self._rate * np.maximum(power, 0.0) * self.s.window
-        eng = self._is_eng
-        lo[eng], hi[eng] = self.engine_model.idle * tmax, tmax
-        step[eng] = self._rate[eng] * tmax * self.s.engine_window
-        avail[eng] = ~self._engine_out[eng]
-        return np.maximum(lo, pos - step), np.minimum(hi, pos + step), avail
+        n = len(self.eff)
+        lo, hi, avail = np.empty(n), np.empty(n), np.empty(n, bool)
+        lim_k, lim_v, en_k, en_v = self._limit_k, self._limit_v, self._enable_k, self._enable_v
+        for j, (_, name) in enumerate(self._limit_idx):
+            lim_v[j] = m[name]
+        for j, (_, name) in enumerate(self._enable_idx):
+            en_v[j] = m[name]
+        _kernels().effector_bounds(self._lower, self._upper, self._rate, power, pos, self._is_eng, self._engine_out,
+                                   lim_k, lim_v, en_k, en_v, self.engine_model.idle, tmax, self.s.window,
+                                   self.s.engine_window, lo, hi, avail)
+        return lo, hi, avail
 
     def reset(self, t0, m):
         self.guidance.reset(t0, m)
@@ -742,9 +759,14 @@ class _FlightPathFTC(Law):
             out[name] = getattr(envd, key) if envd is not None else math.nan
         idn = self.ident
         if idn is not None:
-            th = idn.theta.tolist()           # Python floats: the same sums, without numpy scalars
-            for name, (out_j, rows, signs) in self._id_logs.items():
-                out[f"id_{name}"] = float(sum(sg * th[r][out_j] for r, sg in zip(rows, signs)))
+            theta = idn.theta
+            cached = self._id_values
+            if cached is None or cached[0] is not theta:
+                th = theta.tolist()           # Python floats: the same sums, without numpy scalars
+                cached = self._id_values = (theta, {
+                    f"id_{name}": float(sum(sg * th[r][out_j] for r, sg in zip(rows, signs)))
+                    for name, (out_j, rows, signs) in self._id_logs.items()})
+            out.update(cached[1])
         else:
             for name in ID_LOGS:
                 out[f"id_{name}"] = math.nan
@@ -853,10 +875,19 @@ class _FlightPathFTC(Law):
 
     def _effectiveness(self, theta, ref, qs):
         """Virtual controls (Cl, Cm, Cn and the thrust, as coefficients) per unit of each effector."""
-        ns = len(self.surf)
-        B = np.zeros((4, len(self.eff)))
-        B[0:3, self._surf_a] = theta[6:6 + ns, 3:6].T
-        B[0:3, self._eng_a] = theta[6 + ns:, 3:6].T / qs
+        # the surfaces' columns depend on theta alone, which the identification replaces when it
+        # fits (never writes into): made once per theta, kept with it
+        cache = self._eff_cache
+        hit = cache.get(id(theta))
+        if hit is None or hit[0] is not theta:
+            if len(cache) > 3:
+                cache.clear()
+            ns = len(self.surf)
+            base = np.zeros((4, len(self.eff)))
+            base[0:3, self._surf_a] = theta[6:6 + ns, 3:6].T
+            hit = cache[id(theta)] = (theta, base, theta[6 + ns:, 3:6].T)
+        B = hit[1].copy()
+        B[0:3, self._eng_a] = hit[2] / qs
         B[3, self._eng_a] = 1.0 / qs          # thrust as a coefficient, so that the four rows weigh alike
         return B
 
