@@ -295,3 +295,13 @@ def test_a_failure_distribution_of_one_s_own_is_drawn_and_checked_against_the_de
         QballX4HoverEnv(failures=(FailureMode("wing", (("failures/wing/lost",),), (0.0, 1.0)),))
     with pytest.raises(ParameterError, match="size range"):
         FailureMode("upside-down", (("failures/rotor[1]/effectiveness",),), (0.9, 0.5))
+
+
+def test_the_b747_episode_under_a_seed_is_the_same_bit_for_bit(b747):
+    """Two episodes of 80 env steps (8 s) under seed 11, with random actions and a drawn failure: the same
+    draws, observations and rewards."""
+    first, again = _episode(b747, 11, 80), _episode(b747, 11, 80)
+    assert first[0][2] is not None
+    for x, y in zip(first, again):
+        assert np.array_equal(x[0], y[0]) and x[1] == y[1] and x[2] == y[2]
+    assert len(first) == len(again)
