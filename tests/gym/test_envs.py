@@ -167,6 +167,8 @@ def test_bad_input_gets_a_clear_error():
         env.reset(seed=0, options={"failure": "rotor-loss", "size": 1.5})
     with pytest.raises(ParameterError, match="outside the episode"):
         env.reset(seed=0, options={"failure": "rotor-loss", "time": 99.0})
+    with pytest.raises(ParameterError, match="not a number"):
+        env.reset(seed=0, options={"failure": "rotor-loss", "size": "big"})
     with pytest.raises(ParameterError, match="unknown reset option"):
         env.reset(seed=0, options={"fialure": "rotor-loss"})
     with pytest.raises(ParameterError, match="residual_to"):

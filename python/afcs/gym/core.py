@@ -90,6 +90,14 @@ class FailureMode:
             raise ParameterError(f"failure mode {self.name!r}: size range {self.size} or values {self.values}")
 
 
+def _number(value, what):
+    """`value` as a float, or a ParameterError that says what it should have been."""
+    try:
+        return float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{what} {value!r} is not a number") from None
+
+
 class _Held(Law):
     """The agent's action, held between its steps and written to the commands it names."""
 
@@ -280,7 +288,7 @@ class AfcsEnv(gym.Env):
             mode = self.failure_modes[int(rng.integers(len(self.failure_modes)))]
         lo, hi = mode.size
         if "size" in options:
-            size = float(options["size"])
+            size = _number(options["size"], "failure size")
         elif mode.values:
             size = float(mode.values[int(rng.integers(len(mode.values)))])
         else:
@@ -290,7 +298,7 @@ class AfcsEnv(gym.Env):
         if mode.values and size not in mode.values:
             raise ParameterError(f"failure {mode.name!r}: size {size!r} is not one of {mode.values}")
         t_lo, t_hi = self.failure_time
-        t = float(options["time"]) if "time" in options else float(t_lo + (t_hi - t_lo) * rng.random())
+        t = _number(options["time"], "failure time") if "time" in options else float(t_lo + (t_hi - t_lo) * rng.random())
         if not (0.0 <= t < self.episode_s and math.isfinite(t)):
             raise ParameterError(f"failure time {t!r} s outside the episode [0, {self.episode_s:g}) s")
         if "channels" in options:
