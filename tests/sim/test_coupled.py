@@ -259,3 +259,31 @@ def test_a_run_in_uneven_pieces_is_the_run_in_one_go_bit_for_bit(hover):
     # a run started anew after a finished one takes its first instant again (as before pieces existed)
     again = pair.run(0.0, **kw)
     assert again.timeseries["t"].iloc[0] == pair.t
+
+
+def test_the_flat_sling_function_gives_the_sling_function_s_numbers_bit_for_bit():
+    """flat_sling_function is sling_function on one vector in and one out (the call a lock-step run makes
+    at every step): over random states of both bodies, some slings slack or released, the same tensions,
+    forces and lengths, to the bit."""
+    import numpy as np
+
+    from afcs.model.slings import flat_sling_function, sling_function, suspension
+
+    rng = np.random.default_rng(5)
+    taut = slack = False
+    for points in (2, 3):
+        slings = suspension(points)
+        fn = sling_function(slings)
+        flat = flat_sling_function(fn)
+        n = len(slings)
+        for _ in range(50):
+            parts = [rng.normal(0.0, s, 3) for s in (1.0, 0.3, 5.0, 0.5)]
+            parts += [parts[0] + np.array([0.0, 0.0, 8.5]) + rng.normal(0.0, 1.0, 3),
+                      rng.normal(0.0, 0.3, 3), rng.normal(0.0, 5.0, 3), rng.normal(0.0, 0.5, 3)]
+            active = (rng.random(n) > 0.2).astype(float)
+            t, f, ln = (np.array(v, dtype=float) for v in fn(*parts, active))
+            out = flat(np.concatenate(parts + [active])).full().ravel()
+            assert np.array_equal(out[:n], t.ravel()) and np.array_equal(out[4 * n:], ln.ravel())
+            assert np.array_equal(out[n:4 * n].reshape(n, 3).T, f.reshape(3, n))
+            taut, slack = taut or bool((t > 0).any()), slack or bool((t == 0).any())
+    assert taut and slack, "no taut and slack slings to compare"

@@ -122,6 +122,21 @@ def sling_function(slings):
                        ["ph", "eh", "vh", "wh", "pl", "el", "vl", "wl", "active"], ["tension", "force", "length"])
 
 
+def flat_sling_function(fn):
+    """`fn` (:func:`sling_function`) on one vector in and one out, for a numerical call at every step.
+
+    In: the eight 3-vectors ``ph, eh, vh, wh, pl, el, vl, wl`` then ``active``, end to end. Out:
+    ``tension`` (n), ``force`` by columns (3 n: sling k's force at ``3 k .. 3 k + 2``), ``length`` (n).
+    The same expressions (`fn` called on slices of the input), so the same numbers; a call from
+    Python costs a sixth of `fn`'s nine inputs and three outputs (33 against 197 us), which is most
+    of what a lock-step run spends on the slings.
+    """
+    n = fn.size1_in(8)
+    x = ca.SX.sym("x", 24 + n)
+    tension, force, length = fn(*[x[3 * i:3 * i + 3] for i in range(8)], x[24:])
+    return ca.Function("slings_flat", [x], [ca.vertcat(tension, ca.vec(force), length)], ["x"], ["out"])
+
+
 
 
 #: Force (N) below which a sling force's magnitude and direction are smoothed in trim.

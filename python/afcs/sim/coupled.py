@@ -36,7 +36,7 @@ import pandas as pd
 from .. import earth
 from ..errors import AfcsError
 from ..units import FT, LBF
-from ..model.slings import BREAKING_TENSION, sling_function
+from ..model.slings import BREAKING_TENSION, flat_sling_function, sling_function
 from .conditions import AttitudeLimit
 
 
@@ -153,6 +153,7 @@ class CoupledSimulation:
         self.heli, self.load, self.slings = heli, load, tuple(slings)
         self.dt = heli.dt
         self.fn = sling_function(self.slings)
+        self._flat = flat_sling_function(self.fn)        # the same Function, called at every step
         self.active = np.ones(len(self.slings))
         self.break_slings = break_slings
         self.broken = {}
@@ -263,11 +264,13 @@ class CoupledSimulation:
         ref = self._reference()
         hs = _state(self.heli.fdm, ref, self.lead)
         ls = _state(self.load.fdm, ref, self.lead)
-        t, f, ln = self.fn(*hs, *ls, self.active)
-        t = np.array(t, dtype=float).reshape(-1)
-        f = np.array(f, dtype=float).reshape(3, -1)
+        n = len(self.slings)
+        out = self._flat(np.array([*hs[0], *hs[1], *hs[2], *hs[3], *ls[0], *ls[1], *ls[2], *ls[3], *self.active]))
+        out = out.full().ravel()
+        t = out[:n]
+        f = out[n:4 * n].reshape(n, 3).T
         self.last_force = f.sum(axis=1)
-        self.last_length = np.array(ln, dtype=float).reshape(-1)
+        self.last_length = out[4 * n:]
         if self.break_slings:
             for k, s in enumerate(self.slings):
                 if self.active[k] and t[k] > BREAKING_TENSION:
