@@ -1,7 +1,6 @@
 """The CH-47 slung-load environment (afcs/CH47-SlungLoad-v0): the API, the sling failures, the hover."""
 
 import math
-import warnings
 
 import numpy as np
 import pytest
@@ -35,13 +34,8 @@ def _episode(env, seed, actions, options=None):
 
 
 @pytest.mark.parametrize("residual_to", [None, "baseline"], ids=["direct", "residual"])
-def test_the_environment_passes_gymnasium_s_checker_without_a_warning(residual_to):
-    from gymnasium.utils.env_checker import check_env
-
-    e = gym.make("afcs/CH47-SlungLoad-v0", residual_to=residual_to, **SHORT).unwrapped
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")          # a checker warning is a failure here
-        check_env(e)
+def test_the_environment_passes_gymnasium_s_checker_without_a_warning(residual_to, passes_checker):
+    assert passes_checker(gym.make("afcs/CH47-SlungLoad-v0", residual_to=residual_to, **SHORT).unwrapped) == []
 
 
 def test_the_spaces_are_named_bounded_and_in_si(env):

@@ -1,7 +1,6 @@
 """The Gymnasium environments of the Qball-X4 and the B747RECOVER (afcs.gym): the API, the failures, the physics."""
 
 import math
-import warnings
 
 import numpy as np
 import pytest
@@ -23,21 +22,12 @@ def b747():
 @pytest.mark.parametrize("env_id, kwargs", [("afcs/QballX4-Hover-v0", {}),
                                             ("afcs/QballX4-Hover-v0", {"residual_to": "baseline"}),
                                             ("afcs/B747-Recover-v0", {})], ids=["qballx4", "qballx4-residual", "b747"])
-def test_the_environments_pass_gymnasium_s_checker_without_a_warning(env_id, kwargs):
-    from gymnasium.utils.env_checker import check_env
-
-    env = gym.make(env_id, **kwargs).unwrapped
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")          # a checker warning is a failure here
-        check_env(env)
+def test_the_environments_pass_gymnasium_s_checker_without_a_warning(env_id, kwargs, passes_checker):
+    assert passes_checker(gym.make(env_id, **kwargs).unwrapped) == []
 
 
-def test_the_residual_b747_passes_the_checker(b747):
-    from gymnasium.utils.env_checker import check_env
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        check_env(b747)
+def test_the_residual_b747_passes_the_checker(b747, passes_checker):
+    assert passes_checker(b747) == []
 
 
 def test_the_ids_are_registered_and_make_builds_them():
@@ -307,3 +297,28 @@ def test_the_b747_episode_under_a_seed_is_the_same_bit_for_bit(b747):
     for x, y in zip(first, again):
         assert np.array_equal(x[0], y[0]) and x[1] == y[1] and x[2] == y[2]
     assert len(first) == len(again)
+
+
+def test_the_constructors_refuse_what_they_cannot_fly():
+    """Every constructor input is checked: the B747's weight and speed against the RECOVER scenario's own
+    ranges, the no-failure probability as a number in [0, 1]; the base environment cannot be made without a
+    task (its model and its reward are abstract)."""
+    from afcs.gym.core import AfcsEnv
+
+    for kw in ({"weight_t": float("nan")}, {"weight_t": 1e4}, {"cruise_kias": "fast"}, {"cruise_kias": 50.0}):
+        with pytest.raises(ParameterError, match=next(iter(kw))):
+            B747RecoverEnv(**kw)
+    for p in (float("nan"), 1.5, "half"):
+        with pytest.raises(ParameterError, match="no_failure_probability"):
+            QballX4HoverEnv(no_failure_probability=p)
+    with pytest.raises(TypeError, match="abstract"):
+        AfcsEnv()
+
+
+def test_the_quadrotor_s_pwm_bound_is_the_model_s():
+    """The action space's PWM limit is the one the model declares (read from its XML, not typed again)."""
+    from afcs.scenarios.qballx4 import hover_simulation
+
+    sim, geo = hover_simulation()
+    assert QballX4HoverEnv().action_space.high[0] == np.float32(geo.pwm_max) == np.float32(
+        sim.get("propulsion/qballx4/pwm-max"))

@@ -27,6 +27,7 @@ coupled pair.
 from __future__ import annotations
 
 import math
+from abc import ABCMeta, abstractmethod
 from dataclasses import dataclass
 
 import gymnasium as gym
@@ -162,7 +163,7 @@ class _Residual(Law):
         return out
 
 
-class AfcsEnv(gym.Env):
+class AfcsEnv(gym.Env, metaclass=ABCMeta):
     """Base of the AFCS Lab environments (see the module docstring and docs/gym.md).
 
     Parameters
@@ -198,7 +199,7 @@ class AfcsEnv(gym.Env):
             raise ParameterError(f"residual_to {residual_to!r}: None (direct commands) or 'baseline'")
         if render_mode is not None:
             raise ParameterError(f"render_mode {render_mode!r}: these environments do not render")
-        if not 0.0 <= no_failure_probability <= 1.0:
+        if not 0.0 <= _number(no_failure_probability, "no_failure_probability") <= 1.0:
             raise ParameterError(f"no_failure_probability {no_failure_probability!r} must lie in [0, 1]")
         known = {f.name: f for f in type(self).failures}
         modes = []
@@ -255,13 +256,13 @@ class AfcsEnv(gym.Env):
                                              f"[{d.min:g}, {d.max:g}]")
 
     # -- what a subclass provides ---------------------------------------------
+    @abstractmethod
     def _build(self):
         """A fresh Simulation for an episode and its baseline laws: ``(sim, [law, ...])``."""
-        raise NotImplementedError
 
+    @abstractmethod
     def _reward(self, values, action):
         """Reward terms at an env step from the observed `values` (name -> SI) and the action."""
-        raise NotImplementedError
 
     def _initial_action(self, sim):
         """Direct commands at the start (the trim): the action held until the first step."""

@@ -7,10 +7,11 @@ import math
 from dataclasses import dataclass
 
 from ..sim.conditions import Condition
+from ..sim.failures import declared_value
 from .core import AfcsEnv, Channel, FailureMode
 
-#: PWM limit of a Qball-X4 rotor (systems/QballX4-motors.xml: T_max / K = 8 N / 120 N).
-PWM_MAX = 8.0 / 120.0
+#: PWM limit of a Qball-X4 rotor, as the model declares it (systems/QballX4-motors.xml: T_max / K).
+PWM_MAX = declared_value("QballX4-motors.xml", "propulsion/qballx4/pwm-max")
 
 _ROTORS = tuple((f"failures/rotor[{i}]/effectiveness",) for i in range(1, 5))
 _PROPS = tuple((f"failures/rotor[{i}]/prop-damage",) for i in range(1, 5))

@@ -19,7 +19,7 @@ import pandas as pd
 from ..assess.criteria import ADS33_FAILURE_TRANSIENTS
 from ..errors import ParameterError
 from ..units import KT
-from .core import AfcsEnv, Channel, FailureMode
+from .core import AfcsEnv, Channel, FailureMode, _number
 
 DEG = math.pi / 180.0
 
@@ -39,9 +39,14 @@ RATE_HZ = 400.0
 #: its 3 s without recovery action (the scenario's window) applies.
 LOW_SPEED_KT = 45.0
 
-#: Stick travel, m (book ch. 6 Appendix B; afcs.vehicles.registry CH47 controls, PIDPilot.limits).
-STICKS = {"longitudinal": (-0.13, 0.13), "lateral": (-0.13, 0.13), "collective": (0.0, 0.218),
-          "pedal": (-0.08, 0.08)}
+def _sticks():
+    """Stick travel, m: the CH47's controls in the vehicle registry (book ch. 6 Appendix B)."""
+    from ..vehicles import get_vehicle
+
+    return {c.prop[len("fcs/ch47/"):-len("-cm")]: (c.lower, c.upper) for c in get_vehicle("CH47").controls}
+
+
+STICKS = _sticks()
 
 _HOOKS = ("hook1", "hook2")
 _SLINGS = ("front-left", "front-right", "rear-left", "rear-right")
@@ -236,7 +241,10 @@ class CH47SlungLoadEnv(AfcsEnv):
                 raise ParameterError(f"episode_s {episode_s!r} must be a positive number of seconds")
             self.episode_s = float(episode_s)
         if failure_time is not None:
-            lo, hi = (float(x) for x in failure_time)
+            try:
+                lo, hi = (_number(x, "failure_time") for x in failure_time)
+            except TypeError:
+                raise ParameterError(f"failure_time {failure_time!r}: a pair of times, s") from None
             if not 0.0 <= lo <= hi < self.episode_s:
                 raise ParameterError(f"failure_time {failure_time!r} must lie in [0, {self.episode_s:g}) s")
             self.failure_time = (lo, hi)

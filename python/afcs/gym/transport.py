@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+from ..errors import ParameterError
 from ..sim.conditions import AttitudeLimit, LoadLimit
 from ..units import KT
 from .core import AfcsEnv, Channel, FailureMode
@@ -99,6 +100,14 @@ class B747RecoverEnv(AfcsEnv):
     def __init__(self, residual_to=None, failures=None, no_failure_probability=0.0, render_mode=None,
                  weight_t=328.85, cruise_kias=210.0):
         super().__init__(residual_to, failures, no_failure_probability, render_mode)
+        # the RECOVER scenario's own ranges for its start (its weight_t and cruise_kias parameters)
+        from ..scenarios.recover import RecoverScenario
+
+        ranges = {p.name: (p.min, p.max) for p in RecoverScenario.parameters}
+        for name, value in (("weight_t", weight_t), ("cruise_kias", cruise_kias)):
+            lo, hi = ranges[name]
+            if not (isinstance(value, (int, float)) and lo <= value <= hi):
+                raise ParameterError(f"{name} {value!r} outside [{lo:g}, {hi:g}]")
         self.weight_t, self.cruise_kias = float(weight_t), float(cruise_kias)
         self._trim = None
 

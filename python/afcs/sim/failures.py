@@ -54,6 +54,28 @@ class FailureChannel:
         return v
 
 
+def declared_value(fname, name, root=None):
+    """The value a systems file declares for property `name` (its ``<property value=...>``).
+
+    For a number the model owns that a Python object needs before any model is loaded
+    (an action space's bound, say), so that it is read from the XML, not typed again.
+
+    Examples
+    --------
+    >>> declared_value("QballX4-motors.xml", "propulsion/qballx4/motor-gain-N")
+    120.0
+    """
+    path = (jsbsim_root() if root is None else root) / "systems" / fname
+    try:
+        tree = ET.parse(path)
+    except (OSError, ET.ParseError) as exc:
+        raise ModelLoadError(f"cannot read {name} ({exc})", path) from None
+    for el in tree.getroot().findall("property"):
+        if (el.text or "").strip() == name:
+            return float(el.get("value", "0"))
+    raise ModelLoadError(f"{name} is not declared", path)
+
+
 def failure_channels(vehicle, root=None):
     """List the failure channels of a vehicle.
 
