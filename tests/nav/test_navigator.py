@@ -102,13 +102,15 @@ def test_bad_navigation_settings_are_refused():
         LooseSettings(position=0.0)
 
 
-@pytest.mark.parametrize("lever_arm", [(0.0, 0.0, 0.0), (12.0, -1.5, 2.0)])
-def test_the_compiled_step_is_the_modules_step(lever_arm):
-    """The Navigator's one-call step (afcs.nav.kernels.onboard_step: the IMU, the filter's prediction and its
-    covariance, the compensated sensors) flies what the documented modules do step by step (Imu.sample, then
-    LooseEKF.predict): a weaving, climbing, accelerating truth with fixes at 1 Hz, a consumer IMU (scale,
-    cross-axis, quantisation) at a lever arm, over 30 s; the same solution, covariance, biases and sensors
-    to rounding."""
+@pytest.mark.parametrize("lever_arm, latency", [((0.0, 0.0, 0.0), 0.0), ((12.0, -1.5, 2.0), 0.0),
+                                                ((0.0, 0.0, 0.0), 0.3)])
+def test_the_compiled_step_is_the_modules_step(lever_arm, latency):
+    """The Navigator's compiled chain (afcs.nav.kernels.onboard_interval: the IMU, the filter's prediction and
+    its covariance, queued from step to step and run when a step owes a log or a fix or the solution is read;
+    onboard_fix, onboard_log_packed) flies what the documented modules do step by step (Imu.sample, then
+    LooseEKF.predict and update): a weaving, climbing, accelerating truth with fixes at 1 Hz (delivered late
+    with a latency), a consumer IMU (scale, cross-axis, quantisation) at a lever arm, over 30 s; the same
+    logs at every step, and the same solution, covariance, biases and sensors wherever they are read."""
     def truth(k):
         t = k / 50.0
         return {"lat": 0.9 + 1e-6 * t, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0 + 3.0 * t, "vn": -100.0 + t,
@@ -119,18 +121,25 @@ def test_the_compiled_step_is_the_modules_step(lever_arm):
                 "sensors/gnss/tracking-limit": 12.0}
     navs = []
     for fast in (True, False):
-        nav = Navigator(NavSettings(imu="consumer", imu_hz=50.0, lever_arm=lever_arm, seed=4))
+        nav = Navigator(NavSettings(imu="consumer", imu_hz=50.0, lever_arm=lever_arm, seed=4, latency=latency))
         nav.reset(0.0, truth(0))
         nav._fast = fast
         navs.append(nav)
+    a, b = navs
+    worst = 0.0
     for k in range(1, 1501):
         outs = [nav.step(k / 50.0, truth(k)) for nav in navs]
-    a, b = navs
+        assert outs[0] == pytest.approx(outs[1], rel=1e-9, abs=1e-12, nan_ok=True), k
+        if k % 37 == 0:
+            # read between the steps that owe something: the queue runs first
+            worst = max(worst, np.abs(a.rates - b.rates).max(), np.abs(a.specific_force - b.specific_force).max())
+            assert np.abs(a.ekf.state.x - b.ekf.state.x).max() < 1e-12, k
     assert a.ekf.ins.has_prev and a._fast and not b._fast
+    assert worst < 1e-10
     assert np.abs(a.ekf.state.x - b.ekf.state.x).max() < 1e-12
     assert np.allclose(a.ekf.P, b.ekf.P, rtol=1e-9, atol=0.0)
     assert np.abs(a.ekf.gyro_bias - b.ekf.gyro_bias).max() < 1e-13
     assert np.abs(a._sensors - b._sensors).max() < 1e-10
-    assert outs[0] == pytest.approx(outs[1], rel=1e-9, abs=1e-12, nan_ok=True)
+    assert np.array_equal(a.imu.states, b.imu.states)
     # it flew: the fixes moved the solution and the biases
     assert np.abs(a.ekf.gyro_bias).max() > 1e-4

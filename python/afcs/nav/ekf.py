@@ -275,13 +275,18 @@ class LooseEKF:
         """
         self.propagate()
         z = self._innovation(fix)
+        if self.ins.hold_height is None:
+            # H = [I 0]: the update on its structure (the same as _kalman's, to rounding)
+            dx, nis = kernels.kalman_fix(self.P, z, np.ascontiguousarray(noise, dtype=float))
+            self.nis = float(nis)
+            self._feedback(dx)
+            return z
         H = np.zeros((6, 15))
         H[:, :6] = np.eye(6)
-        if self.ins.hold_height is not None:
-            H, z, noise = np.delete(H, [2, 5], axis=0), np.delete(z, [2, 5]), np.delete(np.delete(noise, [2, 5], 0),
-                                                                                           [2, 5], 1)
-        self._feedback(self._kalman(z, H, noise))
-        return z
+        H, zh, noise = np.delete(H, [2, 5], axis=0), np.delete(z, [2, 5]), np.delete(np.delete(noise, [2, 5], 0),
+                                                                                      [2, 5], 1)
+        self._feedback(self._kalman(zh, H, noise))
+        return zh
 
     def _innovation(self, fix):
         """INS less fix at the fix's time: (lat, lon, h) in rad, rad, m, then ENU velocity in m/s."""
@@ -301,8 +306,9 @@ class LooseEKF:
         x = np.asarray(x, dtype=float)
         hold = self.ins.hold_height is not None
         kernels.feedback(self.state.x, x, hold)
-        self.gyro_bias = self.gyro_bias + x[9:12]
-        self.accel_bias = self.accel_bias + x[12:15]
+        # in place: a Navigator's compiled step holds these arrays
+        self.gyro_bias += x[9:12]
+        self.accel_bias += x[12:15]
         # the stored history moves with the solution, for the next delayed fix
         if self._hist is not None:
             self._hist[:, 1:3] -= x[0:2]

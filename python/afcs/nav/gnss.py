@@ -85,6 +85,9 @@ class GnssReceiver:
     seed : int
     """
 
+    #: Fixes' draws taken from the generator at a time.
+    BLOCK = 256
+
     def __init__(self, accuracy="m8", rate_hz=1.0, latency=0.0, outages=(), seed=0):
         self.accuracy = get_gnss(accuracy) if isinstance(accuracy, str) else accuracy
         if not 0.1 <= rate_hz <= 20.0:
@@ -97,6 +100,7 @@ class GnssReceiver:
             if not a < b:
                 raise ParameterError(f"GNSS outage ({a}, {b}): its start must come before its end")
         self.rng = np.random.default_rng([int(seed), 2])
+        self._draws, self._k = np.zeros((0, 6)), 0
         self._pending = []
 
     def in_outage(self, t):
@@ -108,7 +112,12 @@ class GnssReceiver:
         `available` False drops it (a failure: too few satellites, no signal), as an outage does."""
         a = self.accuracy
         m, n = radii(lat)
-        e = self.rng.normal(size=6)          # drawn in an outage too: the other fixes keep their noise
+        # drawn in an outage too: the other fixes keep their noise; in blocks of fixes, the same sequence
+        # as one fix at a time
+        if self._k >= len(self._draws):
+            self._draws, self._k = self.rng.standard_normal((self.BLOCK, 6)), 0
+        e = self._draws[self._k]
+        self._k += 1
         fix = GnssFix(t, lat + a.horizontal * e[1] / (m + h), lon + a.horizontal * e[0] / ((n + h) * math.cos(lat)),
                       h + a.vertical * e[2], np.asarray(v, dtype=float) + a.velocity * e[3:6])
         if available and not self.in_outage(t):
@@ -120,9 +129,14 @@ class GnssReceiver:
         self._pending = [f for f in self._pending if f.t + self.latency > t + 1e-9]
         return out
 
-    def measurement_noise(self, lat, h):
-        """The fix's covariance in the filter's units: (lat, lon, h) in rad, rad, m; velocity m/s."""
+    def noise_variances(self, lat, h):
+        """The diagonal of :meth:`measurement_noise` (6 floats)."""
         a = self.accuracy
         m, n = radii(lat)
-        return np.diag([(a.horizontal / (m + h)) ** 2, (a.horizontal / ((n + h) * math.cos(lat))) ** 2,
-                        a.vertical ** 2] + [a.velocity ** 2] * 3)
+        v = a.velocity ** 2
+        return ((a.horizontal / (m + h)) ** 2, (a.horizontal / ((n + h) * math.cos(lat))) ** 2, a.vertical ** 2,
+                v, v, v)
+
+    def measurement_noise(self, lat, h):
+        """The fix's covariance in the filter's units: (lat, lon, h) in rad, rad, m; velocity m/s."""
+        return np.diag(self.noise_variances(lat, h))

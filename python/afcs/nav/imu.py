@@ -215,11 +215,16 @@ class Imu:
         """This interval's standard normals, gyros' then accelerometers': drawn in blocks of intervals, the
         same sequence as one interval at a time."""
         if self._k >= len(self._z):
-            self._z = self._rng.standard_normal((self.BLOCK, self._g.draws + self._a.draws))
+            self._z = self.block()
             self._k = 0
         z = self._z[self._k]
         self._k += 1
         return z
+
+    def block(self):
+        """The next :attr:`BLOCK` intervals' standard normals (one row an interval): what :meth:`draws` hands
+        out row by row, for a caller that walks the rows itself (:class:`afcs.nav.onboard.Navigator`)."""
+        return self._rng.standard_normal((self.BLOCK, self._g.draws + self._a.draws))
 
     @property
     def gyro_bias(self):
@@ -233,6 +238,11 @@ class Imu:
     def gyro_draws(self):
         """Standard normal draws of the gyros per interval (the first of :meth:`draws`)."""
         return self._g.draws
+
+    @property
+    def accel_draws(self):
+        """Standard normal draws of the accelerometers per interval (the last of :meth:`draws`)."""
+        return self._a.draws
 
     def sample(self, omega_ib, f_cg):
         """The increments of one interval for the true body rate and specific force at the CG.

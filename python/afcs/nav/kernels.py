@@ -47,14 +47,13 @@ def gravity(lat, h):
 @jit
 def earth_rate(lat):
     """``omega_ie^l``, rad/s."""
-    return np.array([0.0, OMEGA_E * math.cos(lat), OMEGA_E * math.sin(lat)])
+    return np.array(_frame_rates(lat, 0.0, 0.0, 0.0)[0])
 
 
 @jit
 def transport_rate(lat, h, ve, vn):
     """``omega_el^l`` for the velocity (ve, vn), rad/s."""
-    m, n = radii(lat)
-    return np.array([-vn / (m + h), ve / (n + h), ve * math.tan(lat) / (n + h)])
+    return np.array(_frame_rates(lat, h, ve, vn)[1])
 
 
 @jit
@@ -68,31 +67,94 @@ def frame_rates_columns(lat, h, v):
     return w_ie, w_el
 
 
+# -- 3-vectors, matrices and quaternions as tuples: the IMU-rate path allocates no array per operation
+
+@jit
+def _add3(a, b):
+    return a[0] + b[0], a[1] + b[1], a[2] + b[2]
+
+
+@jit
+def _cross3(a, b):
+    """:func:`cross` on tuples."""
+    return a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+
+
+@jit
+def _dcm9(w, x, y, z):
+    """:func:`dcm_from_quat` as a row-major 9-tuple."""
+    return (1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y),
+            2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
+            2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y))
+
+
+@jit
+def _mul3(r, v):
+    """``R v`` for a row-major 9-tuple R."""
+    return (r[0] * v[0] + r[1] * v[1] + r[2] * v[2], r[3] * v[0] + r[4] * v[1] + r[5] * v[2],
+            r[6] * v[0] + r[7] * v[1] + r[8] * v[2])
+
+
+@jit
+def _tmul3(r, v):
+    """``R^T v`` for a row-major 9-tuple R."""
+    return (r[0] * v[0] + r[3] * v[1] + r[6] * v[2], r[1] * v[0] + r[4] * v[1] + r[7] * v[2],
+            r[2] * v[0] + r[5] * v[1] + r[8] * v[2])
+
+
+@jit
+def _skew9(v):
+    """:func:`skew` as a row-major 9-tuple."""
+    return 0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0
+
+
+
+@jit
+def _qmul4(p, q):
+    """:func:`qmul` on tuples."""
+    return (p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
+            p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],
+            p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1],
+            p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0])
+
+
+@jit
+def _quat_rv(a):
+    """:func:`quat_from_rotvec` on a tuple."""
+    n = math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
+    if n < 1e-8:
+        w, s = 1.0 - n * n / 8.0, 0.5 - n * n / 48.0
+    else:
+        w, s = math.cos(0.5 * n), math.sin(0.5 * n) / n
+    return w, s * a[0], s * a[1], s * a[2]
+
+
+@jit
+def _frame_rates(lat, h, ve, vn):
+    """``(omega_ie^l, omega_el^l)`` as tuples, rad/s (:func:`earth_rate`, :func:`transport_rate`)."""
+    m, n = radii(lat)
+    return ((0.0, OMEGA_E * math.cos(lat), OMEGA_E * math.sin(lat)),
+            (-vn / (m + h), ve / (n + h), ve * math.tan(lat) / (n + h)))
+
+
 # -- rotations
 
 @jit
 def cross(a, b):
     """``a x b``."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
+    return np.array(_cross3((a[0], a[1], a[2]), (b[0], b[1], b[2])))
 
 
 @jit
 def skew(v):
     """``skew(v) @ b == cross(v, b)``."""
-    out = np.zeros((3, 3))
-    out[0, 1], out[0, 2] = -v[2], v[1]
-    out[1, 0], out[1, 2] = v[2], -v[0]
-    out[2, 0], out[2, 1] = -v[1], v[0]
-    return out
+    return np.array(_skew9((v[0], v[1], v[2]))).reshape((3, 3))
 
 
 @jit
 def qmul(p, q):
     """Hamilton product ``p q``."""
-    return np.array([p[0] * q[0] - p[1] * q[1] - p[2] * q[2] - p[3] * q[3],
-                     p[0] * q[1] + p[1] * q[0] + p[2] * q[3] - p[3] * q[2],
-                     p[0] * q[2] - p[1] * q[3] + p[2] * q[0] + p[3] * q[1],
-                     p[0] * q[3] + p[1] * q[2] - p[2] * q[1] + p[3] * q[0]])
+    return np.array(_qmul4((p[0], p[1], p[2], p[3]), (q[0], q[1], q[2], q[3])))
 
 
 @jit
@@ -116,23 +178,13 @@ def quat_from_rotvec_rows(a):
 @jit
 def quat_from_rotvec(a):
     """``(cos a/2, sin(a/2)/a alpha)``; below 1e-8 rad its series to a^4, exact to double precision."""
-    n = math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2])
-    if n < 1e-8:
-        w, s = 1.0 - n * n / 8.0, 0.5 - n * n / 48.0
-    else:
-        w, s = math.cos(0.5 * n), math.sin(0.5 * n) / n
-    return np.array([w, s * a[0], s * a[1], s * a[2]])
+    return np.array(_quat_rv((a[0], a[1], a[2])))
 
 
 @jit
 def dcm_from_quat(q):
     """The rotation matrix of a unit quaternion."""
-    w, x, y, z = q[0], q[1], q[2], q[3]
-    r = np.empty((3, 3))
-    r[0, 0], r[0, 1], r[0, 2] = 1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)
-    r[1, 0], r[1, 1], r[1, 2] = 2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)
-    r[2, 0], r[2, 1], r[2, 2] = 2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)
-    return r
+    return np.array(_dcm9(q[0], q[1], q[2], q[3])).reshape((3, 3))
 
 
 @jit
@@ -190,23 +242,67 @@ def quat_from_dcm(r):
 @jit
 def misalignment(r_est, r_true):
     """epsilon^l of a computed attitude, ``R~ = (I + E) R`` (eq 85), rad."""
-    e = r_est @ r_true.T
-    return 0.5 * np.array([e[2, 1] - e[1, 2], e[0, 2] - e[2, 0], e[1, 0] - e[0, 1]])
+    def e(i, j):            # (R~ R^T)[i, j]
+        return r_est[i, 0] * r_true[j, 0] + r_est[i, 1] * r_true[j, 1] + r_est[i, 2] * r_true[j, 2]
+
+    return 0.5 * np.array([e(2, 1) - e(1, 2), e(0, 2) - e(2, 0), e(1, 0) - e(0, 1)])
 
 
 # -- the mechanisation
 
 @jit
+def _compensate3(dth, dv, prev, has_prev):
+    """:func:`compensate` on tuples (`prev` an array)."""
+    c = _cross3(dth, dv)
+    dvc = (dv[0] + 0.5 * c[0], dv[1] + 0.5 * c[1], dv[2] + 0.5 * c[2])
+    if not has_prev:
+        return dth, dvc
+    pth, pdv = (prev[0], prev[1], prev[2]), (prev[3], prev[4], prev[5])
+    c = _cross3(pth, dth)
+    alpha = (dth[0] + c[0] / 12.0, dth[1] + c[1] / 12.0, dth[2] + c[2] / 12.0)
+    a, b = _cross3(pth, dv), _cross3(pdv, dth)
+    return alpha, (dvc[0] + (a[0] + b[0]) / 12.0, dvc[1] + (a[1] + b[1]) / 12.0, dvc[2] + (a[2] + b[2]) / 12.0)
+
+
+@jit
 def compensate(dth, dv, prev, has_prev):
     """The interval's rotation vector (two-sample coning) and its velocity increment in its start axes
     (rotation and sculling), from the raw sums; `prev` the previous interval's ``(dtheta, dv)``."""
-    alpha = dth.copy()
-    dvc = dv + 0.5 * cross(dth, dv)
-    if has_prev:
-        pth, pdv = prev[0:3], prev[3:6]
-        alpha = dth + cross(pth, dth) / 12.0
-        dvc = dvc + (cross(pth, dv) + cross(pdv, dth)) / 12.0
-    return alpha, dvc
+    alpha, dvc = _compensate3((dth[0], dth[1], dth[2]), (dv[0], dv[1], dv[2]), prev, has_prev)
+    return np.array(alpha), np.array(dvc)
+
+
+@jit
+def _mechanise3(x, alpha, dvc, dt, hold, hold_h, hold_vu):
+    """:func:`mechanise` with the increments as tuples."""
+    lat, lon, h = x[0], x[1], x[2]
+    v = (x[3], x[4], x[5])
+    q = (x[6], x[7], x[8], x[9])
+    w_ie, w_el = _frame_rates(lat, h, v[0], v[1])
+    zeta = ((w_ie[0] + w_el[0]) * dt, (w_ie[1] + w_el[1]) * dt, (w_ie[2] + w_el[2]) * dt)
+    rf = _mul3(_dcm9(q[0], q[1], q[2], q[3]), dvc)
+    # the specific force's increment in the l-frame, the frame's half-step rotation taken out
+    c = _cross3(zeta, rf)
+    df = (rf[0] - 0.5 * c[0], rf[1] - 0.5 * c[1], rf[2] - 0.5 * c[2])
+    c = _cross3((2.0 * w_ie[0] + w_el[0], 2.0 * w_ie[1] + w_el[1], 2.0 * w_ie[2] + w_el[2]), v)
+    v1 = (v[0] + df[0] - c[0] * dt, v[1] + df[1] - c[1] * dt, v[2] + df[2] - c[2] * dt - gravity(lat, h) * dt)
+    if hold:
+        v1 = (v1[0], v1[1], hold_vu)
+    vm = (0.5 * (v[0] + v1[0]), 0.5 * (v[1] + v1[1]), 0.5 * (v[2] + v1[2]))
+    m, _ = radii(lat)
+    lat_m = lat + 0.5 * vm[1] / (m + h) * dt
+    h_m = h + 0.5 * vm[2] * dt
+    m, n = radii(lat_m)
+    x[0] = lat + vm[1] / (m + h_m) * dt
+    x[1] = lon + vm[0] / ((n + h_m) * math.cos(lat_m)) * dt
+    x[2] = hold_h if hold else h + vm[2] * dt
+    x[3], x[4], x[5] = v1
+    # the l-frame's rotation at mid-step, then the body's increment
+    w_ie, w_el = _frame_rates(lat_m, h_m, vm[0], vm[1])
+    w = _add3(w_ie, w_el)
+    q1 = _qmul4(_qmul4(_quat_rv((-w[0] * dt, -w[1] * dt, -w[2] * dt)), q), _quat_rv(alpha))
+    nq = math.sqrt(q1[0] * q1[0] + q1[1] * q1[1] + q1[2] * q1[2] + q1[3] * q1[3])
+    x[6], x[7], x[8], x[9] = q1[0] / nq, q1[1] / nq, q1[2] / nq, q1[3] / nq
 
 
 @jit
@@ -215,41 +311,23 @@ def mechanise(x, alpha, dvc, dt, hold, hold_h, hold_vu):
 
     With `hold` the height is held at `hold_h` and the vertical velocity at `hold_vu`.
     """
-    lat, lon, h = x[0], x[1], x[2]
-    v = x[3:6].copy()
-    q = x[6:10].copy()
-    w_ie, w_el = earth_rate(lat), transport_rate(lat, h, v[0], v[1])
-    zeta = (w_ie + w_el) * dt
-    rf = rotate(q, dvc)
-    # the specific force's increment in the l-frame, the frame's half-step rotation taken out
-    df = rf - 0.5 * cross(zeta, rf)
-    v1 = v + df - cross(2.0 * w_ie + w_el, v) * dt
-    v1[2] -= gravity(lat, h) * dt
-    if hold:
-        v1[2] = hold_vu
-    vm = 0.5 * (v + v1)
-    m, _ = radii(lat)
-    lat_m = lat + 0.5 * vm[1] / (m + h) * dt
-    h_m = h + 0.5 * vm[2] * dt
-    m, n = radii(lat_m)
-    x[0] = lat + vm[1] / (m + h_m) * dt
-    x[1] = lon + vm[0] / ((n + h_m) * math.cos(lat_m)) * dt
-    x[2] = hold_h if hold else h + vm[2] * dt
-    x[3:6] = v1
-    # the l-frame's rotation at mid-step, then the body's increment
-    w = earth_rate(lat_m) + transport_rate(lat_m, h_m, vm[0], vm[1])
-    q1 = qmul(qmul(quat_from_rotvec(-w * dt), q), quat_from_rotvec(alpha))
-    x[6:10] = q1 / math.sqrt(q1[0] * q1[0] + q1[1] * q1[1] + q1[2] * q1[2] + q1[3] * q1[3])
+    _mechanise3(x, (alpha[0], alpha[1], alpha[2]), (dvc[0], dvc[1], dvc[2]), dt, hold, hold_h, hold_vu)
+
+
+@jit
+def _strapdown3(x, prev, has_prev, dth, dv, dt, coning, hold, hold_h):
+    """:func:`strapdown_step` with the increments as tuples."""
+    alpha, dvc = _compensate3(dth, dv, prev, has_prev and coning)
+    _mechanise3(x, alpha, dvc, dt, hold, hold_h, 0.0)
+    x[10] += dt
+    prev[0], prev[1], prev[2] = dth
+    prev[3], prev[4], prev[5] = dv
 
 
 @jit
 def strapdown_step(x, prev, has_prev, dth, dv, dt, coning, hold, hold_h):
     """Compensate the raw increments, mechanise, keep them as the next step's `prev` (in place)."""
-    alpha, dvc = compensate(dth, dv, prev, has_prev and coning)
-    mechanise(x, alpha, dvc, dt, hold, hold_h, 0.0)
-    x[10] += dt
-    prev[0:3] = dth
-    prev[3:6] = dv
+    _strapdown3(x, prev, has_prev, (dth[0], dth[1], dth[2]), (dv[0], dv[1], dv[2]), dt, coning, hold, hold_h)
 
 
 @jit
@@ -283,21 +361,29 @@ def radii_slopes(lat):
 
 @jit
 def rate_partials(lat, h, ve, vn):
-    """Partial derivatives of omega_ie^l and omega_el^l by (lat, lon, h), and of omega_el^l by v."""
+    """Partial derivatives of omega_ie^l and omega_el^l by (lat, lon, h), and of omega_el^l by v: three
+    3 x 3 matrices as row-major 9-tuples."""
     m, n = radii(lat)
     dm, dn = radii_slopes(lat)
     c, s, t = math.cos(lat), math.sin(lat), math.tan(lat)
-    die_dr = np.zeros((3, 3))
-    die_dr[1, 0], die_dr[2, 0] = -OMEGA_E * s, OMEGA_E * c
+    die_dr = (0.0, 0.0, 0.0, -OMEGA_E * s, 0.0, 0.0, OMEGA_E * c, 0.0, 0.0)
     # omega_el = (-vn/(M+h), ve/(N+h), ve tan/(N+h)), the radii's change with latitude included (the
     # chapter holds them constant, eq 90: a 0.3 % difference in the latitude terms)
-    del_dr = np.zeros((3, 3))
-    del_dr[0, 0], del_dr[0, 2] = vn * dm / (m + h) ** 2, vn / (m + h) ** 2
-    del_dr[1, 0], del_dr[1, 2] = -ve * dn / (n + h) ** 2, -ve / (n + h) ** 2
-    del_dr[2, 0], del_dr[2, 2] = ve / ((n + h) * c * c) - ve * t * dn / (n + h) ** 2, -ve * t / (n + h) ** 2
-    del_dv = np.zeros((3, 3))
-    del_dv[0, 1], del_dv[1, 0], del_dv[2, 0] = -1.0 / (m + h), 1.0 / (n + h), t / (n + h)
+    del_dr = (vn * dm / (m + h) ** 2, 0.0, vn / (m + h) ** 2,
+              -ve * dn / (n + h) ** 2, 0.0, -ve / (n + h) ** 2,
+              ve / ((n + h) * c * c) - ve * t * dn / (n + h) ** 2, 0.0, -ve * t / (n + h) ** 2)
+    del_dv = (0.0, -1.0 / (m + h), 0.0, 1.0 / (n + h), 0.0, 0.0, t / (n + h), 0.0, 0.0)
     return die_dr, del_dr, del_dv
+
+
+@jit
+def _mm9(a, b):
+    """``a @ b`` of row-major 9-tuples."""
+    return (a[0] * b[0] + a[1] * b[3] + a[2] * b[6], a[0] * b[1] + a[1] * b[4] + a[2] * b[7],
+            a[0] * b[2] + a[1] * b[5] + a[2] * b[8], a[3] * b[0] + a[4] * b[3] + a[5] * b[6],
+            a[3] * b[1] + a[4] * b[4] + a[5] * b[7], a[3] * b[2] + a[4] * b[5] + a[5] * b[8],
+            a[6] * b[0] + a[7] * b[3] + a[8] * b[6], a[6] * b[1] + a[7] * b[4] + a[8] * b[7],
+            a[6] * b[2] + a[7] * b[5] + a[8] * b[8])
 
 
 @jit
@@ -306,9 +392,9 @@ def error_dynamics(lat, h, v, f_l, r_bl, gyro_tau, accel_tau):
     m, n = radii(lat)
     c, t = math.cos(lat), math.tan(lat)
     ve, vn = v[0], v[1]
-    w_ie, w_el = earth_rate(lat), transport_rate(lat, h, ve, vn)
-    die_dr, del_dr, del_dv = rate_partials(lat, h, ve, vn)
+    w_ie, w_el = _frame_rates(lat, h, ve, vn)
     dm, dn = radii_slopes(lat)
+    die_dr, del_dr, del_dv = rate_partials(lat, h, ve, vn)
     F = np.zeros((15, 15))
     # -- position (eq 91): lat' = vn/(M+h), lon' = ve/((N+h) cos lat), h' = vu
     F[0, 4], F[1, 3], F[2, 5] = 1.0 / (m + h), 1.0 / ((n + h) * c), 1.0
@@ -316,44 +402,62 @@ def error_dynamics(lat, h, v, f_l, r_bl, gyro_tau, accel_tau):
     F[1, 0] = ve * t / ((n + h) * c) - ve * dn / ((n + h) ** 2 * c)
     F[1, 2] = -ve / ((n + h) ** 2 * c)
     # -- velocity (eq 84)
-    sv = skew(v)
-    F[3:6, 6:9] = -skew(f_l)
-    F[3:6, 3:6] = -skew(2.0 * w_ie + w_el) + sv @ del_dv
-    F[3:6, 0:3] = sv @ (2.0 * die_dr + del_dr)
+    sv = _skew9((v[0], v[1], v[2]))
+    sf = _skew9((f_l[0], f_l[1], f_l[2]))
+    sw = _skew9((2.0 * w_ie[0] + w_el[0], 2.0 * w_ie[1] + w_el[1], 2.0 * w_ie[2] + w_el[2]))
+    svd = _mm9(sv, del_dv)
+    svr = _mm9(sv, (2.0 * die_dr[0] + del_dr[0], 2.0 * die_dr[1] + del_dr[1], 2.0 * die_dr[2] + del_dr[2],
+                    2.0 * die_dr[3] + del_dr[3], 2.0 * die_dr[4] + del_dr[4], 2.0 * die_dr[5] + del_dr[5],
+                    2.0 * die_dr[6] + del_dr[6], 2.0 * die_dr[7] + del_dr[7], 2.0 * die_dr[8] + del_dr[8]))
+    sl_ = _skew9(_add3(w_ie, w_el))
+    for i in range(3):
+        for j in range(3):
+            k = 3 * i + j
+            F[3 + i, 6 + j] = -sf[k]
+            F[3 + i, 3 + j] = -sw[k] + svd[k]
+            F[3 + i, j] = svr[k]
+            # -- misalignment
+            F[6 + i, 6 + j] = -sl_[k]
+            F[6 + i, j] = -(die_dr[k] + del_dr[k])
+            F[6 + i, 3 + j] = -del_dv[k]
+            F[3 + i, 12 + j] = r_bl[i, j]
+            F[6 + i, 9 + j] = r_bl[i, j]
     # normal gravity's gradients (eq 96's free-air term, about 2 g / R, and the latitude term), from
     # Somigliana's formula itself: gravity is (0, 0, -gamma)
     dl, dh = 1e-6, 1.0
     F[5, 0] -= (gravity(lat + dl, h) - gravity(lat - dl, h)) / (2.0 * dl)
     F[5, 2] -= (gravity(lat, h + dh) - gravity(lat, h - dh)) / (2.0 * dh)
-    F[3:6, 12:15] = r_bl
-    # -- misalignment
-    F[6:9, 6:9] = -skew(w_ie + w_el)
-    F[6:9, 0:3] = -(die_dr + del_dr)
-    F[6:9, 3:6] = -del_dv
-    F[6:9, 9:12] = r_bl
     # -- sensor errors (eqs 99-100)
     for i in range(3):
         F[9 + i, 9 + i] = -1.0 / gyro_tau[i]
         F[12 + i, 12 + i] = -1.0 / accel_tau[i]
     return F
 
+@jit
+def _ekf_predict3(x, prev, has_prev, coning, hold, hold_h, gb, ab, acc, hist, ring, dth, dv, dt):
+    """:func:`ekf_predict` with the increments as tuples."""
+    th = (dth[0] - gb[0] * dt, dth[1] - gb[1] * dt, dth[2] - gb[2] * dt)
+    dvb = (dv[0] - ab[0] * dt, dv[1] - ab[1] * dt, dv[2] - ab[2] * dt)
+    r = _mul3(_dcm9(x[6], x[7], x[8], x[9]), dvb)
+    acc[1] += r[0]
+    acc[2] += r[1]
+    acc[3] += r[2]
+    acc[0] += dt
+    _strapdown3(x, prev, has_prev, th, dvb, dt, coning, hold, hold_h)
+    i = ring[0] % hist.shape[0]
+    hist[i, 0] = x[10]
+    for j in range(6):
+        hist[i, 1 + j] = x[j]
+    ring[0] += 1
 
-# -- the loosely coupled filter
 
 @jit
 def ekf_predict(x, prev, has_prev, coning, hold, hold_h, gb, ab, acc, hist, ring, dth, dv, dt):
     """One IMU interval of the filter, in place: its bias estimates out of the increments, the specific
     force in the l-frame summed for the covariance step (``acc = (T, dv_l)``), the INS stepped, and its
     time, position and velocity written to the ring buffer `hist` (rows of 7; ``ring[0]`` rows so far)."""
-    th = dth - gb * dt
-    dvb = dv - ab * dt
-    acc[1:4] += rotate(x[6:10], dvb)
-    acc[0] += dt
-    strapdown_step(x, prev, has_prev, th, dvb, dt, coning, hold, hold_h)
-    i = ring[0] % hist.shape[0]
-    hist[i, 0] = x[10]
-    hist[i, 1:7] = x[0:6]
-    ring[0] += 1
+    _ekf_predict3(x, prev, has_prev, coning, hold, hold_h, gb, ab, acc, hist, ring, (dth[0], dth[1], dth[2]),
+                  (dv[0], dv[1], dv[2]), dt)
 
 
 @jit
@@ -365,16 +469,59 @@ def transition(x, acc, hold, taus):
         F[2, :] = 0.0
         F[5, :] = 0.0
     FT = F * T
-    return np.eye(15) + FT + 0.5 * (FT @ FT)
+    # Phi = I + F T + (F T)^2 / 2, the square on F's structure: its sensor-error rows (9-14) are diagonal
+    phi = np.empty((15, 15))
+    for i in range(15):
+        for j in range(15):
+            a = 0.0
+            if i < 9:
+                for k in range(9):
+                    a += FT[i, k] * FT[k, j]
+                if j >= 9:
+                    a += FT[i, j] * FT[j, j]
+            elif i == j:
+                a = FT[i, i] * FT[i, i]
+            phi[i, j] = (1.0 if i == j else 0.0) + FT[i, j] + 0.5 * a
+    return phi
+
+
+@jit
+def propagated(P, phi, qd):
+    """``P = Phi P Phi^T + (Phi Qd Phi^T + Qd) / 2`` for ``Qd = diag(qd)``, in place, on the 15-state
+    error model's structure: the sensor-error rows of Phi (9-14) are diagonal (the errors' own
+    Gauss-Markov decay; F has nothing else there), which halves the products, and P stays symmetric."""
+    M = np.empty((15, 15))                  # Phi P
+    for i in range(9):
+        for j in range(15):
+            a = 0.0
+            for k in range(15):
+                a += phi[i, k] * P[k, j]
+            M[i, j] = a
+    for i in range(9, 15):
+        for j in range(15):
+            M[i, j] = phi[i, i] * P[i, j]
+    for i in range(15):
+        for j in range(i, 15):
+            if j < 9:
+                a = 0.0
+                b = 0.0
+                for k in range(15):
+                    a += M[i, k] * phi[j, k]
+                    b += phi[i, k] * qd[k] * phi[j, k]
+            else:
+                a = M[i, j] * phi[j, j]
+                b = phi[i, j] * qd[j] * phi[j, j]
+            if i == j:
+                b += qd[i]
+            P[i, j] = a + 0.5 * b
+            P[j, i] = P[i, j]
 
 
 @jit
 def ekf_propagate(P, x, acc, hold, taus, qc):
     """``P = Phi P Phi^T + (Phi Qd Phi^T + Qd) / 2`` with ``Qd = diag(qc) T`` (eqs 142, 150); resets `acc`."""
     T = acc[0]
-    phi = transition(x, acc, hold, taus)
-    pq = phi * (qc * T)                  # Phi diag(qd)
-    P[:, :] = phi @ P @ phi.T + 0.5 * (pq @ phi.T + np.diag(qc * T))
+    propagated(P, transition(x, acc, hold, taus), qc * T)
     acc[:] = 0.0
 
 
@@ -388,6 +535,68 @@ def kalman(P, z, H, R):
     ikh = np.eye(P.shape[0]) - K @ H
     P[:, :] = ikh @ P @ ikh.T + K @ R @ K.T
     return K @ z, nis
+
+
+@jit
+def kalman_fix(P, z, R):
+    """:func:`kalman` for ``H = [I 0]`` (an update on the first ``len(z)`` states, a GNSS fix's position
+    and velocity): S by its Cholesky factor, the Joseph form on H's structure. P in place, symmetric;
+    ``(K z, NIS)``. A singular S goes to :func:`kalman`."""
+    m, n = len(z), P.shape[0]
+    S = P[:m, :m] + R
+    L = cholesky(S)
+    if L.shape[0] == 0:
+        H = np.zeros((m, n))
+        for i in range(m):
+            H[i, i] = 1.0
+        return kalman(P, z, H, R)
+    # K^T = S^-1 H P (m x n) and S^-1 z, by the two triangular solves
+    B = np.empty((m, n + 1))
+    B[:, :n] = P[:m, :]
+    B[:, n] = z
+    for c in range(n + 1):
+        for i in range(m):
+            a = B[i, c]
+            for k in range(i):
+                a -= L[i, k] * B[k, c]
+            B[i, c] = a / L[i, i]
+        for i in range(m - 1, -1, -1):
+            a = B[i, c]
+            for k in range(i + 1, m):
+                a -= L[k, i] * B[k, c]
+            B[i, c] = a / L[i, i]
+    nis = 0.0
+    for i in range(m):
+        nis += z[i] * B[i, n]
+    dx = np.zeros(n)
+    for i in range(n):
+        a = 0.0
+        for k in range(m):
+            a += B[k, i] * z[k]
+        dx[i] = a
+    # (I - K H) P (I - K H)^T + K R K^T, K[i, k] = B[k, i]
+    A = P.copy()
+    for i in range(n):
+        for j in range(n):
+            a = 0.0
+            for k in range(m):
+                a += B[k, i] * P[k, j]
+            A[i, j] -= a
+    KR = np.zeros((n, m))
+    for i in range(n):
+        for b in range(m):
+            a = 0.0
+            for k in range(m):
+                a += B[k, i] * R[k, b]
+            KR[i, b] = a
+    for i in range(n):
+        for j in range(i, n):
+            a = A[i, j]
+            for k in range(m):
+                a -= A[i, k] * B[k, j] - KR[i, k] * B[k, j]
+            P[i, j] = a
+            P[j, i] = a
+    return dx, nis
 
 
 @jit
@@ -419,12 +628,71 @@ def nav_errors(x, truth, gb_est, ab_est, gb, ab):
 
 
 @jit
+def cholesky(A):
+    """The lower Cholesky factor of a symmetric `A` (by loops: at 15 x 15 cheaper than LAPACK's call); an
+    empty array where `A` is not positive definite."""
+    n = A.shape[0]
+    L = np.zeros((n, n))
+    for j in range(n):
+        d = A[j, j]
+        for k in range(j):
+            d -= L[j, k] * L[j, k]
+        if not d > 0.0:
+            return np.zeros((0, 0))
+        L[j, j] = math.sqrt(d)
+        for i in range(j + 1, n):
+            a = A[i, j]
+            for k in range(j):
+                a -= L[i, k] * L[j, k]
+            L[i, j] = a / L[j, j]
+    return L
+
+
+@jit
 def nees(e, P):
-    """``e^T P^-1 e``."""
-    return e @ np.linalg.solve(P, e)
+    """``e^T P^-1 e``: by the Cholesky factor of P (a covariance), a solve where P is not positive definite."""
+    L = cholesky(P)
+    if L.shape[0] == 0:
+        return e @ np.linalg.solve(P, e)
+    # forward substitution L y = e: e^T P^-1 e = |y|^2
+    y = np.empty(len(e))
+    out = 0.0
+    for j in range(len(e)):
+        a = e[j]
+        for k in range(j):
+            a -= L[j, k] * y[k]
+        y[j] = a / L[j, j]
+        out += y[j] * y[j]
+    return out
 
 
-# -- the IMU
+@jit
+def _triad3(mat, bias, state, p, z, k, x):
+    """:func:`triad_increment` on a tuple `x`, its draws from ``z[k]`` on; a tuple."""
+    dt = p[0]
+    mx = _mul3((mat[0, 0], mat[0, 1], mat[0, 2], mat[1, 0], mat[1, 1], mat[1, 2], mat[2, 0], mat[2, 1], mat[2, 2]),
+               x)
+    rate = (mx[0] + bias[0] + state[0] + state[3], mx[1] + bias[1] + state[1] + state[4],
+            mx[2] + bias[2] + state[2] + state[5])
+    if p[2] > 0.0:
+        for i in range(3):
+            state[i] = p[1] * state[i] + p[2] * z[k + i]
+        k += 3
+    if p[3] > 0.0:
+        for i in range(3):
+            state[3 + i] = state[3 + i] + p[3] * z[k + i]
+        k += 3
+    inc = (rate[0] * dt, rate[1] * dt, rate[2] * dt)
+    if p[4] > 0.0:
+        inc = (inc[0] + p[4] * z[k], inc[1] + p[4] * z[k + 1], inc[2] + p[4] * z[k + 2])
+    if p[5] > 0.0:
+        qn = p[5] * dt
+        inc = (inc[0] + state[6], inc[1] + state[7], inc[2] + state[8])
+        out = (np.rint(inc[0] / qn) * qn, np.rint(inc[1] / qn) * qn, np.rint(inc[2] / qn) * qn)
+        state[6], state[7], state[8] = inc[0] - out[0], inc[1] - out[1], inc[2] - out[2]
+        inc = out
+    return inc
+
 
 @jit
 def triad_increment(mat, bias, state, p, z, x):
@@ -434,34 +702,25 @@ def triad_increment(mat, bias, state, p, z, x):
     (the Gauss-Markov factor and the standard deviations of its, the walk's and the white noise's
     increments), `z` the interval's standard normal draws in that order, for the terms present.
     """
-    dt = p[0]
-    rate = mat @ x + bias + state[0:3] + state[3:6]
-    k = 0
-    if p[2] > 0.0:
-        state[0:3] = p[1] * state[0:3] + p[2] * z[k:k + 3]
-        k += 3
-    if p[3] > 0.0:
-        state[3:6] = state[3:6] + p[3] * z[k:k + 3]
-        k += 3
-    inc = rate * dt
-    if p[4] > 0.0:
-        inc = inc + p[4] * z[k:k + 3]
-    if p[5] > 0.0:
-        qn = p[5] * dt
-        inc = inc + state[6:9]
-        out = np.empty(3)
-        for i in range(3):
-            out[i] = np.rint(inc[i] / qn) * qn
-        state[6:9] = inc - out
-        inc = out
-    return inc
+    return np.array(_triad3(mat, bias, state, p, z, 0, (x[0], x[1], x[2])))
+
+
+@jit
+def _lever3(f, w, w_prev, has_prev, lever, dt):
+    """:func:`lever_force` on tuples `f`, `w` (`w_prev`, `lever` arrays)."""
+    r = (lever[0], lever[1], lever[2])
+    if has_prev:
+        wdot = ((w[0] - w_prev[0]) / dt, (w[1] - w_prev[1]) / dt, (w[2] - w_prev[2]) / dt)
+    else:
+        wdot = (0.0, 0.0, 0.0)
+    a, b = _cross3(wdot, r), _cross3(w, _cross3(w, r))
+    return f[0] + a[0] + b[0], f[1] + a[1] + b[1], f[2] + a[2] + b[2]
 
 
 @jit
 def lever_force(f, w, w_prev, has_prev, lever, dt):
     """The specific force at a lever arm from the centre of mass: ``f + omega' x r + omega x (omega x r)``."""
-    wdot = (w - w_prev) / dt if has_prev else np.zeros(3)
-    return f + cross(wdot, lever) + cross(w, cross(w, lever))
+    return np.array(_lever3((f[0], f[1], f[2]), (w[0], w[1], w[2]), w_prev, has_prev, lever, dt))
 
 
 @jit
@@ -469,8 +728,9 @@ def imu_increments(mats, biases, states, ps, ndraw_g, z, w, f, out):
     """Both triads' increments into `out` (angle then velocity, 6) for the true mean rate `w` and force `f`:
     row 0 of `mats`, `biases`, `states`, `ps` the gyros', row 1 the accelerometers'; the gyros take the
     first `ndraw_g` draws of `z`."""
-    out[0:3] = triad_increment(mats[0], biases[0], states[0], ps[0], z[:ndraw_g], w)
-    out[3:6] = triad_increment(mats[1], biases[1], states[1], ps[1], z[ndraw_g:], f)
+    g = _triad3(mats[0], biases[0], states[0], ps[0], z, 0, (w[0], w[1], w[2]))
+    a = _triad3(mats[1], biases[1], states[1], ps[1], z, ndraw_g, (f[0], f[1], f[2]))
+    out[0], out[1], out[2], out[3], out[4], out[5] = g[0], g[1], g[2], a[0], a[1], a[2]
 
 
 # -- the onboard chain in one call
@@ -480,9 +740,11 @@ def compensated(x, inc, gb, ab, dt, out):
     """The rate gyros and accelerometers as a flight control computer uses them, into `out` (6): the last
     increments `inc` over their interval, less the estimated biases, the rates less the l-frame's rotation
     (the Earth and transport rates in body axes)."""
-    w_il = earth_rate(x[0]) + transport_rate(x[0], x[2], x[3], x[4])
-    out[0:3] = inc[0:3] / dt - gb - dcm_from_quat(x[6:10]).T @ w_il
-    out[3:6] = inc[3:6] / dt - ab
+    w_ie, w_el = _frame_rates(x[0], x[2], x[3], x[4])
+    r = _tmul3(_dcm9(x[6], x[7], x[8], x[9]), _add3(w_ie, w_el))
+    for i in range(3):
+        out[i] = inc[i] / dt - gb[i] - r[i]
+        out[3 + i] = inc[3 + i] / dt - ab[i]
 
 
 @jit
@@ -499,27 +761,220 @@ def interval_mean(wf, first):
 
 @jit
 def onboard_step(mats, biases, states, ps, ndraw_g, z, lever, wf, first, x, prev, flags, hold_h, gb, ab, acc,
-                 hist, ring, P, taus, qc, cov_dt, dt, inc, out):
+                 hist, ring, P, taus, qc, cov_dt, dt, inc, out, sensors=True):
     """One IMU interval of the onboard chain (:class:`afcs.nav.onboard.Navigator` on a LooseEKF), in place.
 
     `wf` holds the truth's rate and force at the interval's end (row 0) and start (row 1), averaged by
     :func:`interval_mean`. The lever arm (``lever = (r, omega_prev, has_lever, has_prev)``) moves the force to the IMU;
     the IMU samples its increments (`inc`, 6); the filter predicts, and propagates its covariance when
-    `cov_dt` has run; `out` receives :func:`compensated`. ``flags = (has_prev, coning, hold)`` of the INS.
+    `cov_dt` has run; `out` receives :func:`compensated` (with `sensors`: an interval whose sensors no one
+    reads leaves it). ``flags = (has_prev, coning, hold)`` of the INS.
     """
-    m = interval_mean(wf, first)
-    w, f = m[0:3], m[3:6]
+    w = (0.5 * (wf[0, 0] + wf[1, 0]), 0.5 * (wf[0, 1] + wf[1, 1]), 0.5 * (wf[0, 2] + wf[1, 2]))
+    if first:
+        f = (wf[0, 3], wf[0, 4], wf[0, 5])
+    else:
+        f = (0.5 * (wf[0, 3] + wf[1, 3]), 0.5 * (wf[0, 4] + wf[1, 4]), 0.5 * (wf[0, 5] + wf[1, 5]))
     if lever[6] != 0.0:
-        f = lever_force(f, w, lever[3:6], lever[7] != 0.0, lever[0:3], ps[0, 0])
-        lever[3:6] = w
+        f = _lever3(f, w, lever[3:6], lever[7] != 0.0, lever[0:3], ps[0, 0])
+        lever[3], lever[4], lever[5] = w
         lever[7] = 1.0
-    imu_increments(mats, biases, states, ps, ndraw_g, z, w, f, inc)
-    ekf_predict(x, prev, flags[0] != 0, flags[1] != 0, flags[2] != 0, hold_h, gb, ab, acc, hist, ring, inc[0:3],
-                inc[3:6], dt)
+    g = _triad3(mats[0], biases[0], states[0], ps[0], z, 0, w)
+    a = _triad3(mats[1], biases[1], states[1], ps[1], z, ndraw_g, f)
+    inc[0], inc[1], inc[2], inc[3], inc[4], inc[5] = g[0], g[1], g[2], a[0], a[1], a[2]
+    _ekf_predict3(x, prev, flags[0] != 0, flags[1] != 0, flags[2] != 0, hold_h, gb, ab, acc, hist, ring, g, a, dt)
     flags[0] = 1
     if acc[0] >= cov_dt - 1e-9:
         ekf_propagate(P, x, acc, flags[2] != 0, taus, qc)
-    compensated(x, inc, gb, ab, dt, out)
+    if sensors:
+        compensated(x, inc, gb, ab, dt, out)
+
+
+#: The onboard chain's packed state (:func:`onboard_interval`): the header of its int64 array: the
+#: interval count, the fix and log periods (intervals; 0: no fixes), the next row of the draws' block, the
+#: gyros' draws per interval, the INS's flags ``(has_prev, coning, hold)``, the history's ring count, the
+#: history's rows, whether the interval logs by itself (1: no delayed fix can be waiting), then the offsets
+#: into the float64 array of the parts of :data:`PACKED_PARTS`.
+PK_K, PK_FIX, PK_LOG, PK_Z, PK_NDRAW, PK_FLAGS, PK_RING, PK_ROWS, PK_SELF_LOG, PK_OFFSETS = 0, 1, 2, 3, 4, 5, 8, 9, 10, 11
+#: The packed float64 parts, in order: the IMU's (``mats``, ``biases``, ``states``, ``ps``, ``lever``),
+#: the truth's rate and force (``wf``), the INS's and filter's, the increments and compensated sensors
+#: (``inc``, ``out``), ``scal = (hold_h, cov_dt, dt, fixed, nis)`` (the last two: whether a fix came
+#: since the last log, and its NIS), the truth of the last log (``tm``, 9), the logs (``log``: the 20 of
+#: :data:`afcs.nav.onboard.NAV_LOGS`) and :class:`afcs.nav.onboard.NavStats`' ``sums``.
+PACKED_PARTS = ("mats", "biases", "states", "ps", "lever", "wf", "x", "prev", "gb", "ab", "acc", "hist", "P",
+                "taus", "qc", "inc", "out", "scal", "tm", "log", "sums")
+_O = {name: PK_OFFSETS + i for i, name in enumerate(PACKED_PARTS)}
+(_MATS, _BIASES, _STATES, _PS, _LEVER, _WF, _X, _PREV, _GB, _AB, _ACC, _HIST, _P, _TAUS, _QC, _INC, _OUT, _SCAL,
+ _TM, _LOG, _SUMS) = (_O[n] for n in PACKED_PARTS)
+
+
+@jit
+def onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, w0, w1, w2, f0, f1, f2, sensors=True):
+    """One step of the onboard chain on its packed state (:class:`afcs.nav.onboard.Navigator`), in place.
+
+    `buf` (float64) and `ints` (int64) hold every array :func:`onboard_step` takes, laid out as the
+    ``PK_`` header of `ints` says; `z` is the block of standard normal draws, one row an interval. The
+    truth's rate (``w``, rad/s) and specific force (``f``, m/s^2) at this step end the interval since the
+    last; the first step (the reset's instant, whose truth the reset stored) has no interval. The truth's
+    position, velocity and attitude (rad, m, m/s) are what a log compares against. Without `sensors` the
+    compensated sensors are left (an interval of a queue before its last).
+
+    Returns
+    -------
+    int
+        -1 when the draws' block is used up (nothing done: call again with the next block), else the
+        bits of what this step owed: 1 a log, 2 a fix, 4 the log written (:func:`onboard_log_packed`),
+        which it is when the step owes no fix and ``ints[PK_SELF_LOG]`` is set.
+    """
+    k = ints[PK_K]
+    if k > 0:
+        zk = ints[PK_Z]
+        if zk >= z.shape[0]:
+            return -1
+        o = ints[_WF]
+        wf = buf[o:o + 12].reshape((2, 6))
+        wf[1, :] = wf[0, :]
+        wf[0, 0], wf[0, 1], wf[0, 2], wf[0, 3], wf[0, 4], wf[0, 5] = w0, w1, w2, f0, f1, f2
+        rows = ints[PK_ROWS]
+        o = ints[_SCAL]
+        onboard_step(buf[ints[_MATS]:ints[_MATS] + 18].reshape((2, 3, 3)),
+                     buf[ints[_BIASES]:ints[_BIASES] + 6].reshape((2, 3)),
+                     buf[ints[_STATES]:ints[_STATES] + 18].reshape((2, 9)),
+                     buf[ints[_PS]:ints[_PS] + 12].reshape((2, 6)), ints[PK_NDRAW], z[zk],
+                     buf[ints[_LEVER]:ints[_LEVER] + 8], wf, k == 1, buf[ints[_X]:ints[_X] + 11],
+                     buf[ints[_PREV]:ints[_PREV] + 6], ints[PK_FLAGS:PK_FLAGS + 3], buf[o],
+                     buf[ints[_GB]:ints[_GB] + 3], buf[ints[_AB]:ints[_AB] + 3], buf[ints[_ACC]:ints[_ACC] + 4],
+                     buf[ints[_HIST]:ints[_HIST] + 7 * rows].reshape((rows, 7)), ints[PK_RING:PK_RING + 1],
+                     buf[ints[_P]:ints[_P] + 225].reshape((15, 15)), buf[ints[_TAUS]:ints[_TAUS] + 6],
+                     buf[ints[_QC]:ints[_QC] + 15], buf[o + 1], buf[o + 2], buf[ints[_INC]:ints[_INC] + 6],
+                     buf[ints[_OUT]:ints[_OUT] + 6], sensors)
+        ints[PK_Z] = zk + 1
+    k += 1
+    ints[PK_K] = k
+    code = 0
+    if ints[PK_FIX] > 0 and k > 1 and (k - 1) % ints[PK_FIX] == 0:
+        code |= 2
+    if (k - 1) % ints[PK_LOG] == 0:
+        code |= 1
+        o = ints[_TM]
+        buf[o], buf[o + 1], buf[o + 2], buf[o + 3], buf[o + 4], buf[o + 5] = lat, lon, h, vn, ve, vd
+        buf[o + 6], buf[o + 7], buf[o + 8] = phi, theta, psi
+        if code == 1 and ints[PK_SELF_LOG]:
+            onboard_log_packed(buf, ints)
+            code |= 4
+    return code
+
+
+@jit
+def history_at(hist, n, t, x):
+    """The INS's position and velocity (6) at time `t` from the ring buffer `hist` (rows of
+    ``(t, lat, lon, h, ve, vn, vu)``, `n` written so far), linear between its rows; the current solution
+    `x` at or after the newest row. Empty when `t` is older than the oldest row kept."""
+    size = hist.shape[0]
+    if n == 0 or t >= hist[(n - 1) % size, 0]:
+        return x[0:6].copy()
+    k = min(n, size)
+    oldest = (n - k) % size
+    if t <= hist[oldest, 0]:
+        return np.zeros(0)
+    j = n - 1
+    while hist[(j - 1) % size, 0] >= t:
+        j -= 1
+    a, b = hist[(j - 1) % size], hist[j % size]
+    w = (t - a[0]) / (b[0] - a[0])
+    return ((1 - w) * a + w * b)[1:7]
+
+
+@jit
+def onboard_fix(buf, ints, t, lat, lon, h, ve, vn, vu, r0, r1, r2, r3, r4, r5):
+    """A GNSS fix into the packed LooseEKF of :func:`onboard_interval` (no held height), in place: the
+    covariance propagated to now, the innovation against the INS at the fix's time `t` (its history), the
+    update by ``H = [I 0]`` with the diagonal noise `r` (variances in the filter's units: rad^2, rad^2,
+    m^2, then (m/s)^2 for the east, north and up velocity), the closed-loop feedback into the solution, the bias estimates
+    and the history, and the compensated sensors again (after the first interval). What
+    :meth:`afcs.nav.ekf.LooseEKF.update` does on the same arrays.
+
+    Returns
+    -------
+    float
+        The update's NIS; NaN, with nothing done, when the fix is older than the history kept.
+    """
+    rows = ints[PK_ROWS]
+    hist = buf[ints[_HIST]:ints[_HIST] + 7 * rows].reshape((rows, 7))
+    x = buf[ints[_X]:ints[_X] + 11]
+    ins = history_at(hist, ints[PK_RING], t, x)
+    if len(ins) == 0:
+        return math.nan
+    P = buf[ints[_P]:ints[_P] + 225].reshape((15, 15))
+    acc = buf[ints[_ACC]:ints[_ACC] + 4]
+    o = ints[_SCAL]
+    if acc[0] > 0.0:
+        ekf_propagate(P, x, acc, False, buf[ints[_TAUS]:ints[_TAUS] + 6], buf[ints[_QC]:ints[_QC] + 15])
+    z = np.empty(6)
+    z[0] = ins[0] - lat
+    d = ins[1] - lon
+    z[1] = d - 2.0 * math.pi * round(d / (2.0 * math.pi))
+    z[2] = ins[2] - h
+    z[3], z[4], z[5] = ins[3] - ve, ins[4] - vn, ins[5] - vu
+    R = np.zeros((6, 6))
+    R[0, 0], R[1, 1], R[2, 2], R[3, 3], R[4, 4], R[5, 5] = r0, r1, r2, r3, r4, r5
+    dx, nis = kalman_fix(P, z, R)
+    feedback(x, dx, False)
+    buf[ints[_GB]:ints[_GB] + 3] += dx[9:12]
+    buf[ints[_AB]:ints[_AB] + 3] += dx[12:15]
+    for i in range(rows):
+        hist[i, 1] -= dx[0]
+        hist[i, 2] -= dx[1]
+        hist[i, 3] -= dx[2]
+        hist[i, 4] -= dx[3]
+        hist[i, 5] -= dx[4]
+        hist[i, 6] -= dx[5]
+    if ints[PK_K] > 1:
+        compensated(x, buf[ints[_INC]:ints[_INC] + 6], buf[ints[_GB]:ints[_GB] + 3], buf[ints[_AB]:ints[_AB] + 3],
+                    buf[o + 2], buf[ints[_OUT]:ints[_OUT] + 6])
+    buf[o + 3], buf[o + 4] = 1.0, nis
+    return nis
+
+
+@jit
+def onboard_batch(buf, ints, z, wf, start, lat, lon, h, vn, ve, vd, phi, theta, psi):
+    """:func:`onboard_interval` on the steps queued since the last call: `wf` holds each step's truth rate
+    and specific force (6 a step, rad/s then m/s^2), the steps from row `start` on are taken; only the
+    last may owe a log or a fix, and its truth is the position, velocity and attitude given.
+
+    Returns
+    -------
+    (int, int)
+        The rows done (all of them, or fewer when the draws' block ran out: call again from there with
+        the next) and the last row's code (:func:`onboard_interval`; 0 until it is done).
+    """
+    n = len(wf) // 6
+    for i in range(start, n):
+        j = 6 * i
+        if i < n - 1:
+            code = onboard_interval(buf, ints, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, wf[j], wf[j + 1],
+                                    wf[j + 2], wf[j + 3], wf[j + 4], wf[j + 5], False)
+        else:
+            code = onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, wf[j], wf[j + 1],
+                                    wf[j + 2], wf[j + 3], wf[j + 4], wf[j + 5])
+        if code < 0:
+            return i, 0
+    return n, code
+
+
+@jit
+def onboard_log_packed(buf, ints):
+    """:func:`onboard_log` on the packed state against the truth stored at the last log step; the fix
+    mark and NIS (the logs' last two, kept in ``scal[3:5]`` from the fixes since the last log) start again
+    at 0 and NaN."""
+    o = ints[_BIASES]
+    log = buf[ints[_LOG]:ints[_LOG] + 20]
+    onboard_log(buf[ints[_X]:ints[_X] + 11], buf[ints[_TM]:ints[_TM] + 9], buf[ints[_GB]:ints[_GB] + 3],
+                buf[ints[_AB]:ints[_AB] + 3], buf[o:o + 3], buf[o + 3:o + 6],
+                buf[ints[_P]:ints[_P] + 225].reshape((15, 15)), log[0:18], buf[ints[_SUMS]:ints[_SUMS] + 6])
+    o = ints[_SCAL]
+    log[18], log[19] = buf[o + 3], buf[o + 4]
+    buf[o + 3], buf[o + 4] = 0.0, math.nan
 
 
 @jit

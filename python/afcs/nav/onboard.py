@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..errors import ParameterError
-from ..laws.base import Law
+from ..laws.base import Law, vector_step_of
 from ..validation import check_numbers
 from . import kernels
 from .ekf import LooseEKF, LooseSettings, perturbed
@@ -184,6 +184,13 @@ class Navigator(Law):
     and :meth:`afcs.sim.Simulation.set_failure` alike. A loosely coupled
     receiver computes no fix with fewer than four satellites.
 
+    On a LooseEKF the chain is compiled (:mod:`afcs.nav.kernels`): a step
+    queues the truth's rate and force, and the queued intervals run in one
+    call when a step owes a log or a fix, or when the solution is read
+    (:attr:`ekf`, :attr:`imu`, :attr:`rates`, :attr:`specific_force`,
+    :meth:`flush`): the same arithmetic on the same samples as one interval
+    a step.
+
     Parameters
     ----------
     settings : NavSettings, optional
@@ -203,7 +210,26 @@ class Navigator(Law):
             for a, b in self.s.outages:
                 if not 0.0 <= a < b <= duration:
                     raise ParameterError(f"GNSS outage ({a:g}, {b:g}) s: outside the run (0-{duration:g} s)")
-        self.ekf = None
+        self._ekf = self._imu = self._stats = None
+        self._queue = []
+
+    @property
+    def ekf(self):
+        """The filter (LooseEKF, LooseUKF or TightEKF; None before the reset), its INS and covariance brought
+        up to the last step."""
+        self.flush()
+        return self._ekf
+
+    @property
+    def imu(self):
+        """The IMU (:class:`afcs.nav.imu.Imu`), its error processes brought up to the last step."""
+        self.flush()
+        return self._imu
+
+    @property
+    def stats(self):
+        """:class:`NavStats` of the logs so far."""
+        return self._stats
 
     @staticmethod
     def truth(m, t=0.0):
@@ -217,126 +243,227 @@ class Navigator(Law):
         truth = self.truth(m, 0.0)
         start = perturbed(truth, s.filter, np.random.default_rng([int(s.seed), 3])) if s.initial_errors else \
             truth.copy()
-        self.imu = Imu(s.imu, s.imu_hz, seed=s.seed, lever_arm=s.lever_arm)
+        self._imu = Imu(s.imu, s.imu_hz, seed=s.seed, lever_arm=s.lever_arm)
         self.gnss = self.ranging = None
         if s.gnss and s.coupling == "tight":
             self.ranging = RangingReceiver(s.ranging, s.gnss_hz, seed=s.seed)
             clock = self.ranging.clock + rng_clock(s.seed) * [s.ranging.clock_bias, s.ranging.clock_drift]
-            self.ekf = TightEKF(start, s.imu, s.filter, s.ranging, clock=clock)
+            self._ekf = TightEKF(start, s.imu, s.filter, s.ranging, clock=clock)
         else:
             if s.gnss:
                 self.gnss = GnssReceiver(s.gnss, s.gnss_hz, latency=s.latency, outages=s.outages, seed=s.seed)
-            self.ekf = (LooseUKF if s.estimator == "ukf" else LooseEKF)(start, s.imu, s.filter)
+            self._ekf = (LooseUKF if s.estimator == "ukf" else LooseEKF)(start, s.imu, s.filter)
         self._k = 0
         # the truth's rate and force at the interval's end (row 0) and start (row 1)
         self._wf = np.zeros((2, 6))
         self._wf[0] = [m[k] for k in _WF]
         self._inc, self._sensors = np.zeros(6), np.zeros(6)
         self._sensors[:] = self._wf[0]
-        self.stats = NavStats()
+        self._stats = NavStats()
         self._every = int(round(s.imu_hz / s.gnss_hz)) if s.gnss else 0
         self._log_every = 1 if s.log_hz is None else max(1, int(round(s.imu_hz / s.log_hz)))
-        self._out, self._fixed, self._nis = None, 0.0, math.nan
+        self._outv, self._out, self._out_of, self._fixed, self._nis = None, None, None, 0.0, math.nan
         self._log, self._truth_m = np.zeros(18), np.zeros(9)
-        ekf = self.ekf
-        # the compiled path: one call an interval for the IMU and a LooseEKF's prediction; the other filters
-        # step through their own methods
-        self._fast = type(ekf) is LooseEKF
+        self._latent = self.gnss is not None and self.gnss.latency > 0.0
+        # the compiled path for a LooseEKF (the IMU, the prediction, the fixes and the logs); the other
+        # filters step through their own methods
+        self._fast = type(self._ekf) is LooseEKF
+        self._queue, self._due = [], 1
         if self._fast:
-            ins, imu = ekf.ins, self.imu
-            ekf._grow_history(1.0 / s.imu_hz)
-            hold = ins.hold_height is not None
-            self._flags = np.array([int(ins.has_prev), int(ins.coning), int(hold)], dtype=np.int64)
-            self._pre = (imu.mats, imu.biases, imu.states, imu.params, imu.gyro_draws)
-            self._post = (imu.lever_state, self._wf)
-            self._ekf_args = (ekf.state.x, ins._prev, self._flags, float(ins.hold_height) if hold else 0.0)
+            self._pack()
+
+    def _pack(self):
+        """Lay the arrays the compiled interval works on (the IMU's, the INS's, the filter's and this
+        navigator's) into one float64 and one int64 array, the objects' attributes made views of them:
+        :func:`afcs.nav.kernels.onboard_interval` then takes three arrays instead of 25 (each argument of a
+        compiled call costs about 0.1 us to pass)."""
+        ekf, imu, ins, s = self._ekf, self._imu, self._ekf.ins, self.s
+        ekf._grow_history(1.0 / s.imu_hz)
+        hold = ins.hold_height is not None
+        owners = {"mats": imu, "biases": imu, "states": imu, "ps": (imu, "params"), "lever": (imu, "lever_state"),
+                  "wf": (self, "_wf"), "x": ins.state, "prev": (ins, "_prev"), "gb": (ekf, "gyro_bias"),
+                  "ab": (ekf, "accel_bias"), "acc": (ekf, "_acc"), "hist": (ekf, "_hist"), "P": ekf,
+                  "taus": (ekf, "_taus"), "qc": (ekf, "_qc"), "inc": (self, "_inc"), "out": (self, "_sensors"),
+                  "tm": (self, "_truth_m"), "sums": self._stats}
+        self._scal = np.array([float(ins.hold_height) if hold else 0.0, ekf.covariance_dt, 1.0 / s.imu_hz,
+                               self._fixed, self._nis])
+        self._logv = np.zeros(len(NAV_LOGS))
+        owners.update(scal=(self, "_scal"), log=(self, "_logv"))
+        arrays = {}
+        for name in kernels.PACKED_PARTS:
+            obj, attr = owners[name] if isinstance(owners[name], tuple) else (owners[name], name)
+            arrays[name] = (obj, attr, getattr(obj, attr))
+        buf = np.empty(sum(a.size for _, _, a in arrays.values()))
+        ints = np.zeros(kernels.PK_OFFSETS + len(arrays), dtype=np.int64)
+        o = 0
+        for i, name in enumerate(kernels.PACKED_PARTS):
+            obj, attr, a = arrays[name]
+            view = buf[o:o + a.size].reshape(a.shape)
+            view[...] = a
+            setattr(obj, attr, view)
+            ints[kernels.PK_OFFSETS + i] = o
+            o += a.size
+        ints[kernels.PK_K], ints[kernels.PK_FIX], ints[kernels.PK_LOG] = self._k, self._every, self._log_every
+        ints[kernels.PK_NDRAW] = imu.gyro_draws
+        ints[kernels.PK_FLAGS:kernels.PK_FLAGS + 3] = (int(ins.has_prev), int(ins.coning), int(hold))
+        ints[kernels.PK_RING] = ekf._ring[0]
+        ints[kernels.PK_ROWS] = len(ekf._hist)
+        # a delayed fix may wait from step to step: then every step goes by the interpreter's path
+        ints[kernels.PK_SELF_LOG] = int(not self._latent)
+        ekf._ring = ints[kernels.PK_RING:kernels.PK_RING + 1]
+        self._buf, self._ints = buf, ints
+        self._z = np.zeros((0, imu.gyro_draws + imu.accel_draws))
 
     @property
     def rates(self):
         """The compensated rate gyros, body axes, rad/s (the truth's before the first interval)."""
+        self.flush()
         return self._sensors[0:3]
 
     @property
     def specific_force(self):
         """The compensated accelerometers, body axes, m/s^2 (the truth's before the first interval)."""
+        self.flush()
         return self._sensors[3:6]
 
-    def _predict(self, dt):
-        """The interval just ended: the IMU's increments from the truth's, and the filter's prediction."""
-        ekf, wf = self.ekf, self._wf
-        if self._fast:
-            ekf.ins.has_prev = True
-            kernels.onboard_step(*self._pre, self.imu.draws(), *self._post, self._k == 1, *self._ekf_args,
-                                 ekf.gyro_bias, ekf.accel_bias, ekf._acc, ekf._hist, ekf._ring, ekf.P, ekf._taus,
-                                 ekf._qc, ekf.covariance_dt, dt, self._inc, self._sensors)
-            return
-        m = kernels.interval_mean(wf, self._k == 1)
-        w, f = m[0:3], m[3:6]
-        dth, dv = self.imu.sample(w, f)
-        self._inc[0:3], self._inc[3:6] = dth, dv
-        ekf.predict(dth, dv, dt)
-
-    def _compensate(self, dt):
-        ekf = self.ekf
-        kernels.compensated(ekf.state.x, self._inc, ekf.gyro_bias, ekf.accel_bias, dt, self._sensors)
-
-    def step(self, t, m):
-        s = self.s
+    def _interval(self, v):
+        """The interpreted step's interval (the filters without a compiled one): the IMU's increments from
+        the truth's and the filter's prediction; the bits of what the step owes (1 a log, 2 a fix)."""
         dt = 1.0 / self.rate_hz
-        tt = t - self.t0
-        ekf = self.ekf
         wf = self._wf
         if self._k > 0:
             wf[1] = wf[0]
-            wf[0] = [m[k] for k in _WF]
-            self._predict(dt)
-            if not self._fast:
-                self._compensate(dt)
+            wf[0] = v[9:15]
+            m = kernels.interval_mean(wf, self._k == 1)
+            dth, dv = self._imu.sample(m[0:3], m[3:6])
+            self._inc[0:3], self._inc[3:6] = dth, dv
+            self._ekf.predict(dth, dv, dt)
+            self._compensate(dt)
         self._k += 1
-        fixed = 0.0
-        due = self._every and (self._k - 1) % self._every == 0 and self._k > 1
-        log = (self._k - 1) % self._log_every == 0 or self._out is None
-        pending = self.gnss is not None and self.gnss._pending
+        k = self._k
+        return int((k - 1) % self._log_every == 0) | (2 if self._every and k > 1 and (k - 1) % self._every == 0
+                                                       else 0)
+
+    def _compensate(self, dt):
+        ekf = self._ekf
+        kernels.compensated(ekf.state.x, self._inc, ekf.gyro_bias, ekf.accel_bias, dt, self._sensors)
+
+    def step(self, t, m):
+        out = self.step_vector(t, [m[k] for k in self.measures])
+        if self._out is None or self._out_of is not out:
+            self._out, self._out_of = dict(zip(NAV_LOGS, out)), out
+        return self._out
+
+    @vector_step_of(step)
+    def step_vector(self, t, v):
+        if not self._fast:
+            return self._owed(t - self.t0, v, self._interval(v))
+        # the compiled chain: the truth's rate and force queued, the intervals run when the step owes
+        # something (a log, a fix) or the solution is read (flush): the same arithmetic on the same
+        # samples, in one call for several intervals
+        self._queue += v[9:15]
+        self._k += 1
+        if self._k < self._due:
+            return self._outv
+        code = self._run_queue(v)
+        self._due = self._k + 1 if self._latent else self._next_due(self._k)
+        if code & 4:
+            self._outv = tuple(self._logv.tolist())
+            return self._outv
+        self._ekf.ins.has_prev = self._k > 1
+        return self._owed(t - self.t0, v, code)
+
+    def _next_due(self, k):
+        """The first step after step `k` (1: the reset's instant) that owes a log or a fix."""
+        n = k + self._log_every - (k - 1) % self._log_every
+        if self._every:
+            n = min(n, k + self._every - (k - 1) % self._every)
+        return n
+
+    def _run_queue(self, v=None):
+        """Run the queued intervals (compiled); the last one's code (:func:`afcs.nav.kernels.onboard_interval`),
+        its truth for a log the measurements `v` (none where it owes nothing)."""
+        wf = np.array(self._queue)
+        self._queue = []
+        truth = v[0:9] if v is not None else _NO_TRUTH
+        i, n = 0, len(wf) // 6
+        while True:
+            i, code = kernels.onboard_batch(self._buf, self._ints, self._z, wf, i, *truth)
+            if i == n:
+                return code
+            self._z = self._imu.block()
+            self._ints[kernels.PK_Z] = 0
+
+    def flush(self):
+        """Run the intervals queued since the last step that owed something: the INS, its covariance, the IMU
+        and the compensated sensors up to the last step. What reads them calls it (:attr:`ekf`,
+        :attr:`imu`, :attr:`rates`, :attr:`specific_force`, :class:`OnNavigation`)."""
+        if self._queue:
+            self._run_queue()
+            self._ekf.ins.has_prev = self._k > 1
+
+    def _owed(self, tt, v, code):
+        """What a step owes besides its interval: a fix (`code` bit 2), a delayed fix delivered, a log
+        (bit 1); the logs (a tuple of :data:`NAV_LOGS`)."""
+        s, ekf, gnss = self.s, self._ekf, self.gnss
+        fixed = False
+        due = bool(code & 2)
+        log = bool(code & 1) or self._outv is None
+        pending = gnss is not None and gnss._pending
         if not (due or log or pending):
-            return self._out
-        truth = self.truth(m, tt) if (due or pending) else None
-        limit = int(round(m[TRACKING_LIMIT]))
-        if self.gnss is not None and due:
+            return self._outv
+        # the truth (geodetic, ENU velocity) where a fix is taken or delivered
+        lat, lon, h, v_enu = v[0], v[1], v[2], (v[4], v[3], -v[5])
+        limit = int(round(v[15]))
+        if gnss is not None and due:
             # a receiver solves for position and clock: no fix from fewer than four satellites
-            self.gnss.measure(tt, truth.lat, truth.lon, truth.h, truth.v, available=limit >= 4)
+            gnss.measure(tt, lat, lon, h, v_enu, available=limit >= 4)
         if self.ranging is not None and due and not any(a <= tt < b for a, b in s.outages):
-            obs = self.ranging.measure(tt, truth.lat, truth.lon, truth.h, truth.v, limit=limit)
+            obs = self.ranging.measure(tt, lat, lon, h, np.array(v_enu), limit=limit)
             if obs:
                 ekf.update(obs)
-                fixed = 1.0
-        if self.gnss is not None and self.gnss._pending:
-            for fix in self.gnss.due(tt):
-                ekf.update(fix, self.gnss.measurement_noise(truth.lat, truth.h))
-                fixed = 1.0
-        if fixed:
-            self._nis = ekf.nis
+                fixed = True
+        if gnss is not None and gnss._pending:
+            for fix in gnss.due(tt):
+                if self._fast:
+                    nis = kernels.onboard_fix(self._buf, self._ints, fix.t, fix.lat, fix.lon, fix.h, *fix.v.tolist(),
+                                              *gnss.noise_variances(lat, h))
+                    if math.isnan(nis):
+                        ekf._at(fix.t)        # raises: the fix is older than the history kept
+                    ekf.nis = nis
+                else:
+                    ekf.update(fix, gnss.measurement_noise(lat, h))
+                fixed = True
+        if fixed and not self._fast:
             if self._k > 1:
                 # the sensors as compensated by the updated biases and attitude
-                self._compensate(dt)
-        self._fixed = max(self._fixed, fixed)
+                self._compensate(1.0 / self.rate_hz)
+            self._fixed, self._nis = 1.0, ekf.nis
         if not log:
-            return self._out
+            return self._outv
+        if self._fast:
+            if not code & 1:
+                # the first step, or a log the kernel did not take the truth of
+                self._truth_m[:] = v[0:9]
+            kernels.onboard_log_packed(self._buf, self._ints)
+            self._outv = tuple(self._logv.tolist())
+            return self._outv
         fixed, self._fixed = self._fixed, 0.0
         nis, self._nis = self._nis, math.nan
         tm = self._truth_m
-        tm[:] = [m[k] for k in _TRUTH]
+        tm[:] = v[0:9]
         P = ekf.P if len(ekf.P) == 15 else np.ascontiguousarray(ekf.P[:15, :15])
-        kernels.onboard_log(ekf.state.x, tm, ekf.gyro_bias, ekf.accel_bias, self.imu.gyro_bias,
-                            self.imu.accel_bias, P, self._log, self.stats.sums)
-        out = dict(zip(NAV_LOGS, self._log.tolist()))
-        out["nav_fix"], out["nav_nis"] = fixed, nis
-        self._out = out
-        return out
+        kernels.onboard_log(ekf.state.x, tm, ekf.gyro_bias, ekf.accel_bias, self._imu.gyro_bias,
+                            self._imu.accel_bias, P, self._log, self._stats.sums)
+        self._outv = (*self._log.tolist(), fixed, nis)
+        return self._outv
 
 
 #: The truth's rate and specific force a Navigator samples, and what its logs compare against.
 _WF = (*GYRO_OUTPUTS, "fx_cg", "fy_cg", "fz_cg")
 _TRUTH = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi")
+#: The truth handed to a run of the queue that owes no log (:meth:`Navigator.flush`).
+_NO_TRUTH = (0.0,) * len(_TRUTH)
 
 
 #: What a law flying on the navigation solution reads from it instead of the truth: position (geodetic,

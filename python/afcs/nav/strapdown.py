@@ -218,7 +218,8 @@ class Strapdown:
     @prev.setter
     def prev(self, value):
         self.has_prev = value is not None
-        self._prev = np.zeros(6) if value is None else np.array(value, dtype=float).reshape(6)
+        # in place: a Navigator's compiled step holds the array
+        self._prev[:] = 0.0 if value is None else np.array(value, dtype=float).reshape(6)
 
     def step(self, dtheta, dv, dt):
         """Advance by one IMU interval.
