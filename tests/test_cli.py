@@ -200,10 +200,10 @@ def test_bench_nav_json():
     loop = json.loads(p.stdout)["in_loop"]
     assert [r["imu_hz"] for r in loop] == [40.0, 120.0]
     for r in loop:
-        # times are the benchmark's to report, not a test's to compare (the chain now costs a third of the
-        # loop, within a second's run-to-run spread): the share is what the two times say
-        assert r["cpu_with_s"] > 0 and r["cpu_without_s"] > 0 and r["share"] == pytest.approx(
-            (r["cpu_with_s"] - r["cpu_without_s"]) / r["cpu_without_s"])
+        # times are the benchmark's to report, not a test's to compare (the chain costs a tenth to a fifth
+        # of the loop, within a second's run-to-run spread): the share is the median of the chunks' ratios
+        assert r["cpu_with_s"] > 0 and r["cpu_without_s"] > 0 and r["chunks"] == 1
+        assert r["share_p10"] <= r["share"] <= r["share_p90"]
         # an IMU interval at 40 or 120 Hz over 1 s, with logs at 10 Hz among them
         assert r["steps"] == int(r["imu_hz"]) + 1 and 0 < r["navigator_wall_s"]
         assert r["plain_step_us"] > 0 and r["log_step_us"] > 0

@@ -333,8 +333,10 @@ class NavBenchResult:
     in_loop : list of dict
         The chain in a closed-loop run (the B747RECOVER's profile on its autopilot, JSBSim at 120 Hz,
         the Navigator logging at 10 Hz), per IMU rate: ``imu_hz``, ``simulated_s``, CPU seconds of the
-        run without and with the Navigator (``cpu_without_s``, ``cpu_with_s``), and ``share``, the
-        Navigator's added CPU time over the run's without it (the median of ``repeats`` pairs); from one
+        flight (its steps and its result, after the trim and the model's loading) without and with the
+        Navigator (``cpu_without_s``, ``cpu_with_s``), ``share``, the Navigator's added CPU time over the
+        flight's without it (the median over ``chunks`` paired chunks, ``share_p10`` and ``share_p90``
+        their spread: :func:`_paired_flights`); from one
         more run, the Navigator's ``steps``, their wall time ``navigator_wall_s`` and the median wall
         microseconds of its steps by kind: ``plain_step_us`` (an IMU interval), ``log_step_us`` (with the
         10 Hz diagnostics) and ``fix_step_us`` (with a GNSS fix and its update).
@@ -352,31 +354,81 @@ def _navigator_steps(imu_hz, seconds):
     interval, one that also logs its diagnostics, and one that also takes a fix (and logs)."""
     import statistics
 
+    from .laws.base import vector_step_of
     from .nav.onboard import Navigator, NavSettings
     from .scenarios.ins import fly_profile
 
-    times, step = [], Navigator.step
+    times, step = [], Navigator.step_vector
 
-    def timed(self, t, m):
+    # timed on the step the Simulation calls (the vector step), marked as standing for the same step
+    @vector_step_of(Navigator.step)
+    def timed(self, t, v):
         t0 = time.perf_counter()
-        out = step(self, t, m)
-        times.append((self._k, self._every, self._log_every, time.perf_counter() - t0))
+        out = step(self, t, v)
+        times.append((time.perf_counter() - t0))
         return out
 
-    Navigator.step = timed
+    Navigator.step_vector = timed
     try:
         fly_profile(NavSettings(imu_hz=imu_hz), seconds)
     finally:
-        Navigator.step = step
+        Navigator.step_vector = step
+    # the kind of each step from its count (1 the reset's instant): what the Navigator's periods make it
+    d = NavSettings()
+    every, log_every = int(round(imu_hz / d.gnss_hz)), max(1, int(round(imu_hz / d.log_hz)))
     kinds = {"plain": [], "log": [], "fix": []}
-    for k, every, log_every, dt in times[1:]:
+    for k, dt in enumerate(times[1:], start=2):
         kind = "fix" if every and (k - 1) % every == 0 else "log" if (k - 1) % log_every == 0 else "plain"
         kinds[kind].append(dt * 1e6)
     return {f"{kind}_step_us": statistics.median(v) if v else math.nan for kind, v in kinds.items()} | \
-        {"steps": len(times), "navigator_wall_s": sum(t[3] for t in times)}
+        {"steps": len(times), "navigator_wall_s": sum(times)}
 
 
-def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.0), repeats=3):
+def _percentile(values, q):
+    """The `q` th percentile of `values` (numpy's linear interpolation), imported where it is needed."""
+    import numpy as np
+
+    return float(np.percentile(values, q))
+
+
+def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):
+    """The same flight without and with a Navigator, two Simulations in one process advanced in turns a
+    chunk of `chunk_s` simulated seconds at a time (which goes first alternating), CPU time per chunk.
+
+    A shared machine's speed moves by a third within a minute, slowly against a chunk's few
+    milliseconds: the ratio of two neighbouring chunks of the same flight is free of it where the runs'
+    totals are not. The Navigator's share is the median of the chunks' ratios less one; the runs' totals
+    (their chunks and their results) are reported beside it. The trim and the model's loading before a
+    flight are left out: they would dilute the share.
+    """
+    import statistics
+
+    sims = [build(None), build(nav)]
+    runs = [sim.start(record_hz=record_hz) for sim in sims]
+    n, left = int(round(chunk_s / sims[0].dt)), int(round(seconds / sims[0].dt))
+    total, ratios = [0.0, 0.0], []
+    c = 0
+    while left > 0:
+        spent = [0.0, 0.0]
+        for i in ((0, 1) if c % 2 == 0 else (1, 0)):
+            t = time.process_time()
+            runs[i].advance(min(n, left))
+            spent[i] = time.process_time() - t
+        left -= n
+        c += 1
+        total = [a + b for a, b in zip(total, spent)]
+        if spent[0] > 0.0:
+            ratios.append(spent[1] / spent[0])
+    for i, run in enumerate(runs):
+        t = time.process_time()
+        run.finish()
+        total[i] += time.process_time() - t
+    return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": statistics.median(ratios) - 1.0,
+            "share_p10": _percentile(ratios, 10) - 1.0, "share_p90": _percentile(ratios, 90) - 1.0,
+            "chunks": len(ratios)}
+
+
+def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.0)):
     """Time the strapdown alone and the whole loosely coupled chain on an exact steady flight, and the
     chain's share of a closed-loop run.
 
@@ -388,8 +440,6 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
         IMU rates of the closed-loop measurement, Hz (divisors of JSBSim's 120 Hz).
     duration : float
         Simulated seconds at each rate.
-    repeats : int
-        Pairs of closed-loop runs (without and with the chain) at each IMU rate; the median share is kept.
     """
     import math
 
@@ -433,7 +483,7 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
                      "chain_steps_per_s": n / chain, "chain_us_per_step": chain / n * 1e6,
                      "real_time_factor": duration / chain})
     from .nav.onboard import NavSettings
-    from .scenarios.ins import fly_profile
+    from .scenarios.ins import RECORD_HZ, fly_profile, profile_simulation
 
     in_loop = []
     seconds = min(duration, 120.0)
@@ -441,18 +491,8 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
     # process, not a run's cost
     fly_profile(NavSettings(imu_hz=loop_rates[0]), 1.0)
     for hz in loop_rates:
-        pairs = []
-        for _ in range(repeats):
-            cpu = []
-            for nav in (None, NavSettings(imu_hz=hz)):
-                t = time.process_time()
-                fly_profile(nav, seconds)
-                cpu.append(time.process_time() - t)
-            pairs.append(cpu)
-        # the pair of the median share: a shared machine's load moves single runs by 10-20 %
-        without, with_ = sorted(pairs, key=lambda c: (c[1] - c[0]) / c[0])[len(pairs) // 2]
-        row = {"imu_hz": hz, "simulated_s": seconds, "cpu_without_s": without, "cpu_with_s": with_,
-               "share": (with_ - without) / without, "repeats": repeats}
+        row = {"imu_hz": hz, "simulated_s": seconds, **_paired_flights(
+            lambda nav: profile_simulation(nav, seconds), NavSettings(imu_hz=hz), seconds, RECORD_HZ)}
         row.update(_navigator_steps(hz, seconds))
         in_loop.append(row)
     return NavBenchResult(rows, in_loop)

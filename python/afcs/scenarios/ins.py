@@ -29,20 +29,8 @@ NEES_CHECKS = {
 }
 
 
-def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
-    """Fly the RECOVER profile's start with the baseline autopilot and a Navigator; the SimResult.
-
-    Parameters
-    ----------
-    nav : afcs.nav.onboard.NavSettings or None
-        The navigation chain; None flies without one (the closed loop it is measured against).
-    duration : float
-        s.
-    weight_t : float
-        All-up weight, t.
-    events : sequence of afcs.sim.Event
-        Scheduled failures, e.g. of the navigation sensors (``failures/gnss/outage``).
-    """
+def profile_simulation(nav, duration, weight_t=300.0, events=()):
+    """The Simulation of :func:`fly_profile`, trimmed, its laws and events added, not yet run."""
     from ..laws.transport import ApproachPlan, Autopilot, YawDamper
     from ..model import load
     from ..nav.onboard import Navigator
@@ -64,7 +52,28 @@ def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
         sim.add_law(Navigator(nav, duration))
     for e in events:
         sim.add_event(e)
-    return sim.run(duration, record_hz=10.0, progress=progress)
+    return sim
+
+
+def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
+    """Fly the RECOVER profile's start with the baseline autopilot and a Navigator; the SimResult.
+
+    Parameters
+    ----------
+    nav : afcs.nav.onboard.NavSettings or None
+        The navigation chain; None flies without one (the closed loop it is measured against).
+    duration : float
+        s.
+    weight_t : float
+        All-up weight, t.
+    events : sequence of afcs.sim.Event
+        Scheduled failures, e.g. of the navigation sensors (``failures/gnss/outage``).
+    """
+    return profile_simulation(nav, duration, weight_t, events).run(duration, record_hz=RECORD_HZ, progress=progress)
+
+
+#: The recording rate of :func:`fly_profile`, Hz.
+RECORD_HZ = 10.0
 
 
 class InsFlightScenario(Scenario):
