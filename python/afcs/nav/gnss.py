@@ -125,6 +125,10 @@ class GnssReceiver:
 
     def due(self, t):
         """The fixes delivered by time `t`, oldest first (removed from the queue)."""
+        if not self.latency and (not self._pending or self._pending[-1].t <= t + 1e-9):
+            # without latency every fix taken by now is due
+            out, self._pending = self._pending, []
+            return out
         out = [f for f in self._pending if f.t + self.latency <= t + 1e-9]
         self._pending = [f for f in self._pending if f.t + self.latency > t + 1e-9]
         return out

@@ -468,7 +468,8 @@ def transition(x, acc, hold, taus):
     if hold:
         F[2, :] = 0.0
         F[5, :] = 0.0
-    FT = F * T
+    FT = F
+    FT *= T
     # Phi = I + F T + (F T)^2 / 2, the square on F's structure: its sensor-error rows (9-14) are diagonal
     phi = np.empty((15, 15))
     for i in range(15):
@@ -937,29 +938,39 @@ def onboard_fix(buf, ints, t, lat, lon, h, ve, vn, vu, r0, r1, r2, r3, r4, r5):
 
 
 @jit
-def onboard_batch(buf, ints, z, wf, start, lat, lon, h, vn, ve, vd, phi, theta, psi):
-    """:func:`onboard_interval` on the steps queued since the last call: `wf` holds each step's truth rate
-    and specific force (6 a step, rad/s then m/s^2), the steps from row `start` on are taken; only the
-    last may owe a log or a fix, and its truth is the position, velocity and attitude given.
+def onboard_batch(buf, ints, z, queue, start):
+    """:func:`onboard_interval` on the steps queued since the last call: `queue` holds each step's truth
+    rate and specific force (6 a step, rad/s then m/s^2), then, when the last step owes a log or a fix,
+    its truth's position, velocity and attitude (9: lat, lon, h, vn, ve, vd, phi, theta, psi, in rad, m,
+    m/s). The steps from `start` on are taken; only the last may owe something.
 
     Returns
     -------
-    (int, int)
-        The rows done (all of them, or fewer when the draws' block ran out: call again from there with
-        the next) and the last row's code (:func:`onboard_interval`; 0 until it is done).
+    (int, int, int)
+        The steps done (all of them, or fewer when the draws' block ran out: then the code is -1, and the
+        call goes again from there with the next block), the last step's code (:func:`onboard_interval`)
+        and the count of the next step that owes a log or a fix (1: the reset's instant).
     """
-    n = len(wf) // 6
+    truth = len(queue) % 6 == 3
+    n = (len(queue) - 9) // 6 if truth else len(queue) // 6
+    t = 6 * n
+    code = 0
     for i in range(start, n):
         j = 6 * i
-        if i < n - 1:
-            code = onboard_interval(buf, ints, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, wf[j], wf[j + 1],
-                                    wf[j + 2], wf[j + 3], wf[j + 4], wf[j + 5], False)
+        if i < n - 1 or not truth:
+            code = onboard_interval(buf, ints, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, queue[j],
+                                    queue[j + 1], queue[j + 2], queue[j + 3], queue[j + 4], queue[j + 5], i == n - 1)
         else:
-            code = onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, wf[j], wf[j + 1],
-                                    wf[j + 2], wf[j + 3], wf[j + 4], wf[j + 5])
+            code = onboard_interval(buf, ints, z, queue[t], queue[t + 1], queue[t + 2], queue[t + 3], queue[t + 4],
+                                    queue[t + 5], queue[t + 6], queue[t + 7], queue[t + 8], queue[j], queue[j + 1],
+                                    queue[j + 2], queue[j + 3], queue[j + 4], queue[j + 5])
         if code < 0:
-            return i, 0
-    return n, code
+            return i, -1, 0
+    k, log_every, fix_every = ints[PK_K], ints[PK_LOG], ints[PK_FIX]
+    due = k + log_every - (k - 1) % log_every
+    if fix_every > 0:
+        due = min(due, k + fix_every - (k - 1) % fix_every)
+    return n, code, due
 
 
 @jit

@@ -218,6 +218,8 @@ class Navigator(Law):
         """The filter (LooseEKF, LooseUKF or TightEKF; None before the reset), its INS and covariance brought
         up to the last step."""
         self.flush()
+        if self._fast:
+            self._ekf.ins.has_prev = bool(self._ints[kernels.PK_FLAGS])
         return self._ekf
 
     @property
@@ -365,31 +367,25 @@ class Navigator(Law):
         self._k += 1
         if self._k < self._due:
             return self._outv
-        code = self._run_queue(v)
-        self._due = self._k + 1 if self._latent else self._next_due(self._k)
+        self._queue += v[0:9]
+        code = self._run_queue()
         if code & 4:
             self._outv = tuple(self._logv.tolist())
             return self._outv
-        self._ekf.ins.has_prev = self._k > 1
         return self._owed(t - self.t0, v, code)
 
-    def _next_due(self, k):
-        """The first step after step `k` (1: the reset's instant) that owes a log or a fix."""
-        n = k + self._log_every - (k - 1) % self._log_every
-        if self._every:
-            n = min(n, k + self._every - (k - 1) % self._every)
-        return n
-
-    def _run_queue(self, v=None):
-        """Run the queued intervals (compiled); the last one's code (:func:`afcs.nav.kernels.onboard_interval`),
-        its truth for a log the measurements `v` (none where it owes nothing)."""
-        wf = np.array(self._queue)
+    def _run_queue(self):
+        """Run the queued intervals (compiled); the last one's code (:func:`afcs.nav.kernels.onboard_interval`).
+        Sets the next step that owes something."""
+        queue = np.array(self._queue)
         self._queue = []
-        truth = v[0:9] if v is not None else _NO_TRUTH
-        i, n = 0, len(wf) // 6
+        i = 0
         while True:
-            i, code = kernels.onboard_batch(self._buf, self._ints, self._z, wf, i, *truth)
-            if i == n:
+            i, code, self._due = kernels.onboard_batch(self._buf, self._ints, self._z, queue, i)
+            if code >= 0:
+                if self._latent:
+                    # a delayed fix may be waiting: every step looks
+                    self._due = self._k + 1
                 return code
             self._z = self._imu.block()
             self._ints[kernels.PK_Z] = 0
@@ -400,7 +396,6 @@ class Navigator(Law):
         :attr:`imu`, :attr:`rates`, :attr:`specific_force`, :class:`OnNavigation`)."""
         if self._queue:
             self._run_queue()
-            self._ekf.ins.has_prev = self._k > 1
 
     def _owed(self, tt, v, code):
         """What a step owes besides its interval: a fix (`code` bit 2), a delayed fix delivered, a log
@@ -461,9 +456,6 @@ class Navigator(Law):
 
 #: The truth's rate and specific force a Navigator samples, and what its logs compare against.
 _WF = (*GYRO_OUTPUTS, "fx_cg", "fy_cg", "fz_cg")
-_TRUTH = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi")
-#: The truth handed to a run of the queue that owes no log (:meth:`Navigator.flush`).
-_NO_TRUTH = (0.0,) * len(_TRUTH)
 
 
 #: What a law flying on the navigation solution reads from it instead of the truth: position (geodetic,
