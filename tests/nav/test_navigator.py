@@ -143,3 +143,29 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency):
     assert np.array_equal(a.imu.states, b.imu.states)
     # it flew: the fixes moved the solution and the biases
     assert np.abs(a.ekf.gyro_bias).max() > 1e-4
+
+
+@pytest.mark.parametrize("copy", ["pickle", "deepcopy"])
+def test_a_copied_navigator_flies_on_as_the_original(copy):
+    """A Navigator pickled or deep-copied mid-run (intervals queued) holds its packed state as one again:
+    the copy and the original step on to the same logs, solution and covariance."""
+    import copy as copying
+    import pickle
+
+    def truth(k):
+        t = k / 40.0
+        return {"lat": 0.9, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0, "vn": -100.0, "ve": 1.0, "vd": 0.0,
+                "phi": 0.1 * math.sin(t), "theta": 0.05, "psi": 3.1, "sensors/imu/gyro-x-rad_sec": 0.1 * math.cos(t),
+                "sensors/imu/gyro-y-rad_sec": 0.0, "sensors/imu/gyro-z-rad_sec": 0.0, "fx_cg": 0.0, "fy_cg": 0.0,
+                "fz_cg": -9.8, "sensors/gnss/tracking-limit": 12.0}
+    nav = Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=2))
+    nav.reset(0.0, truth(0))
+    for k in range(1, 63):                  # 2 steps queued past the last log
+        nav.step(k / 40.0, truth(k))
+    assert nav._queue
+    twin = pickle.loads(pickle.dumps(nav)) if copy == "pickle" else copying.deepcopy(nav)
+    assert twin._ekf.P.base is twin._buf and twin._ekf.state.x.base is twin._buf
+    for k in range(63, 200):
+        a, b = nav.step(k / 40.0, truth(k)), twin.step(k / 40.0, truth(k))
+        assert list(a) == list(b) and np.array_equal(list(a.values()), list(b.values()), equal_nan=True), k
+    assert np.array_equal(nav.ekf.state.x, twin.ekf.state.x) and np.array_equal(nav.ekf.P, twin.ekf.P)

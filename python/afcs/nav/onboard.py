@@ -210,7 +210,7 @@ class Navigator(Law):
             for a, b in self.s.outages:
                 if not 0.0 <= a < b <= duration:
                     raise ParameterError(f"GNSS outage ({a:g}, {b:g}) s: outside the run (0-{duration:g} s)")
-        self._ekf = self._imu = self._stats = None
+        self._ekf = self._imu = self._stats = self._owners = None
         self._queue = []
 
     @property
@@ -300,11 +300,10 @@ class Navigator(Law):
         o = 0
         for i, name in enumerate(kernels.PACKED_PARTS):
             obj, attr, a = arrays[name]
-            view = buf[o:o + a.size].reshape(a.shape)
-            view[...] = a
-            setattr(obj, attr, view)
+            buf[o:o + a.size] = a.ravel()
             ints[kernels.PK_OFFSETS + i] = o
             o += a.size
+        self._owners = [(obj, attr) for obj, attr, _ in arrays.values()]
         ints[kernels.PK_K], ints[kernels.PK_FIX], ints[kernels.PK_LOG] = self._k, self._every, self._log_every
         ints[kernels.PK_NDRAW] = imu.gyro_draws
         ints[kernels.PK_FLAGS:kernels.PK_FLAGS + 3] = (int(ins.has_prev), int(ins.coning), int(hold))
@@ -312,9 +311,23 @@ class Navigator(Law):
         ints[kernels.PK_ROWS] = len(ekf._hist)
         # a delayed fix may wait from step to step: then every step goes by the interpreter's path
         ints[kernels.PK_SELF_LOG] = int(not self._latent)
-        ekf._ring = ints[kernels.PK_RING:kernels.PK_RING + 1]
         self._buf, self._ints = buf, ints
+        self._views()
         self._z = np.zeros((0, imu.gyro_draws + imu.accel_draws))
+
+    def _views(self):
+        """Make the packed arrays' owners' attributes views of :attr:`_buf` and :attr:`_ints` again."""
+        buf, ints = self._buf, self._ints
+        for i, (obj, attr) in enumerate(self._owners):
+            a, o = getattr(obj, attr), ints[kernels.PK_OFFSETS + i]
+            setattr(obj, attr, buf[o:o + a.size].reshape(a.shape))
+        self._ekf._ring = ints[kernels.PK_RING:kernels.PK_RING + 1]
+
+    def __setstate__(self, state):
+        # a pickled or deep-copied navigator: its arrays came back as copies, not views of its packed state
+        self.__dict__.update(state)
+        if self.__dict__.get("_owners") is not None:
+            self._views()
 
     @property
     def rates(self):
