@@ -159,6 +159,7 @@ def test_a_copied_navigator_flies_on_as_the_original(copy):
                 "sensors/imu/gyro-y-rad_sec": 0.0, "sensors/imu/gyro-z-rad_sec": 0.0, "fx_cg": 0.0, "fy_cg": 0.0,
                 "fz_cg": -9.8, "sensors/gnss/tracking-limit": 12.0}
     nav = Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=2))
+    assert nav.ekf is None and nav.imu is None      # before the reset (a scenario may ask)
     nav.reset(0.0, truth(0))
     for k in range(1, 63):                  # 2 steps queued past the last log
         nav.step(k / 40.0, truth(k))

@@ -211,7 +211,7 @@ class Navigator(Law):
                 if not 0.0 <= a < b <= duration:
                     raise ParameterError(f"GNSS outage ({a:g}, {b:g}) s: outside the run (0-{duration:g} s)")
         self._ekf = self._imu = self._stats = self._owners = None
-        self._queue = []
+        self._queue, self._fast = [], False
 
     @property
     def ekf(self):
@@ -467,7 +467,7 @@ class Navigator(Law):
         return self._outv
 
 
-#: The truth's rate and specific force a Navigator samples, and what its logs compare against.
+#: The truth's rate and specific force a Navigator samples.
 _WF = (*GYRO_OUTPUTS, "fx_cg", "fy_cg", "fz_cg")
 
 
