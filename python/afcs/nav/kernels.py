@@ -8,7 +8,14 @@ the errors of a solution against the truth. The documented API calls them:
 :mod:`afcs.nav.rotations`, :mod:`afcs.nav.frames`, :mod:`afcs.nav.strapdown`,
 :mod:`afcs.nav.errors`, :mod:`afcs.nav.ekf` and :mod:`afcs.nav.imu`, whose
 docstrings give the conventions; this module is arithmetic on float64
-arrays only.
+arrays only. Inside, the IMU-rate path works on tuples (``_cross3``,
+``_mechanise3``, ...): a small numpy array costs a heap allocation per
+operation, a tuple none; the array functions wrap the same formulas.
+
+The onboard chain of :class:`afcs.nav.onboard.Navigator` runs on one
+packed state (:data:`PACKED_PARTS`, the ``PK_`` header): :func:`onboard_batch`
+runs the intervals queued since the last call, :func:`onboard_fix` a fix and
+:func:`onboard_log_packed` the diagnostics.
 
 A solution is an 11-array ``x = (lat, lon, h, ve, vn, vu, qw, qx, qy, qz, t)``
 (rad, rad, m, ENU m/s, ``q_b^l`` scalar first, s), updated in place, as the
