@@ -338,8 +338,9 @@ class NavBenchResult:
         flight's without it (the median over ``chunks`` paired chunks, ``share_p10`` and ``share_p90``
         their spread: :func:`_paired_flights`); from one
         more run, the Navigator's ``steps``, their wall time ``navigator_wall_s`` and the median wall
-        microseconds of its steps by kind: ``plain_step_us`` (an IMU interval), ``log_step_us`` (with the
-        10 Hz diagnostics) and ``fix_step_us`` (with a GNSS fix and its update).
+        microseconds of its steps by kind: ``plain_step_us`` (a step that queues its interval),
+        ``log_step_us`` (one that runs the queued intervals and the 10 Hz diagnostics) and ``fix_step_us``
+        (one that also takes a GNSS fix and its update).
     """
 
     rows: list
@@ -423,6 +424,9 @@ def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):
         t = time.process_time()
         run.finish()
         total[i] += time.process_time() - t
+    if not ratios:              # no chunk took measurable time
+        return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": math.nan, "share_p10": math.nan,
+                "share_p90": math.nan, "chunks": 0}
     return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": statistics.median(ratios) - 1.0,
             "share_p10": _percentile(ratios, 10) - 1.0, "share_p90": _percentile(ratios, 90) - 1.0,
             "chunks": len(ratios)}
