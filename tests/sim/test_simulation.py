@@ -413,3 +413,30 @@ def test_run_check_stops_at_the_instant_reached_and_a_per_instance_vector_step_i
     res = run.finish()
     assert res.reason == "late at 0.120 s" and res.timeseries["t"].iloc[-1] == pytest.approx(0.12)
     assert res.timeseries["pwm1"].iloc[-1] == pytest.approx(geo.hover_pwm)   # the vector step wrote it
+
+
+def test_a_merged_envelope_keeps_an_infinite_height_outside():
+    """NotANumber's envelope (-inf, inf) and GroundImpact's (touch, inf) on the height merge into one bound
+    per signal: a row with an infinite height must still not count as quiet (NotANumber would stop the run
+    on it), nor a NaN, while a finite height above the ground is quiet."""
+    import math
+
+    from afcs.sim.conditions import GroundImpact, NotANumber
+    from afcs.sim.simulation import _compiled_quiet
+
+    nan_cond = NotANumber()
+    conds = [nan_cond, GroundImpact(min_height=0.0, touch_height=0.2)]
+    names = sorted(set(nan_cond.signals) | {"vd"})
+    index = {n: i for i, n in enumerate(names)}
+    quiet, always = _compiled_quiet(conds, index)
+    assert always == []
+    row = [1.0] * len(names)
+    assert quiet(row)
+    for bad in (math.inf, -math.inf, math.nan):
+        r = list(row)
+        r[index["h"]] = bad
+        assert not quiet(r), bad
+        assert nan_cond.check(0.0, dict(zip(names, r)))
+    r = list(row)
+    r[index["h"]] = 0.1                     # below the touch height: GroundImpact's to look at
+    assert not quiet(r)

@@ -154,13 +154,9 @@ def _compiled_law_step(law, vector, meas, cmds, sensors):
 
 
 def _inside(term, lo, hi, ns):
-    """Source testing ``lo < term < hi`` (an infinite bound left out, but a NaN still outside)."""
-    if lo == -math.inf and hi == math.inf:
-        return f"{_constant(lo, ns)} < {term} < {_constant(hi, ns)}"
-    if hi == math.inf:
-        return f"{_constant(lo, ns)} < {term}"
-    if lo == -math.inf:
-        return f"{term} < {_constant(hi, ns)}"
+    """Source testing ``lo < term < hi``: a NaN is outside, and so is an infinite value where a bound is
+    infinite (the envelopes of several conditions merge into one: NotANumber's -inf..inf must keep an
+    infinite height outside where GroundImpact's bound below it is the one kept)."""
     return f"{_constant(lo, ns)} < {term} < {_constant(hi, ns)}"
 
 
