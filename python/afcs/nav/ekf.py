@@ -97,6 +97,8 @@ def misalignment(r_est, r_true):
 
 
 _ZERO3 = np.zeros(3)
+#: The history of a filter that has not predicted yet: no rows.
+_NO_HISTORY = np.zeros((0, 7))
 
 
 def _b(x):
@@ -244,19 +246,17 @@ class LooseEKF:
         """``Qc T`` over `T` s (diagonal, 15 x 15)."""
         return np.diag(self._qc * T)
 
+    def _hist_or_none(self):
+        """The history ring buffer, or an empty one before the first prediction."""
+        return _NO_HISTORY if self._hist is None else self._hist
+
     def _at(self, t):
         """The INS solution stored at time `t` (linear between samples)."""
-        n = int(self._ring[0])
-        if not n or t >= self._hist[(n - 1) % len(self._hist), 0]:
-            st = self.ins.state
-            return st.lat, st.lon, st.h, st.v.copy()
-        rows = self._history_rows()
-        if t <= rows[0, 0]:
-            raise ParameterError(f"fix at {t:.3f} s is older than the INS history kept ({rows[0, 0]:.3f} s)")
-        k = int(np.searchsorted(rows[:, 0], t))
-        w = (t - rows[k - 1, 0]) / (rows[k, 0] - rows[k - 1, 0])
-        r = (1 - w) * rows[k - 1] + w * rows[k]
-        return r[1], r[2], r[3], r[4:7]
+        r = kernels.history_at(self._hist_or_none(), int(self._ring[0]), float(t), self.state.x)
+        if len(r) == 0:
+            raise ParameterError(f"fix at {t:.3f} s is older than the INS history kept "
+                                 f"({self._history_rows()[0, 0]:.3f} s)")
+        return r[0], r[1], r[2], r[3:6]
 
     def update(self, fix, noise):
         """A GNSS fix: position and velocity innovations, the update and the feedback.
@@ -273,14 +273,20 @@ class LooseEKF:
         numpy.ndarray
             The innovation, 6 values.
         """
+        if self.ins.hold_height is None:
+            # H = [I 0]: the compiled update on its structure (the same as _kalman's, to rounding)
+            z = np.empty(6)
+            v = np.asarray(fix.v, dtype=float)
+            nis = kernels.fix_update(self.P, self.state.x, self.gyro_bias, self.accel_bias, self._hist_or_none(),
+                                     int(self._ring[0]), self._acc, self._taus, self._qc, float(fix.t),
+                                     float(fix.lat), float(fix.lon), float(fix.h), v[0], v[1], v[2],
+                                     np.ascontiguousarray(noise, dtype=float), z)
+            if math.isnan(nis):
+                self._at(fix.t)             # raises: the fix is older than the history kept
+            self.nis = float(nis)
+            return z
         self.propagate()
         z = self._innovation(fix)
-        if self.ins.hold_height is None:
-            # H = [I 0]: the update on its structure (the same as _kalman's, to rounding)
-            dx, nis = kernels.kalman_fix(self.P, z, np.ascontiguousarray(noise, dtype=float))
-            self.nis = float(nis)
-            self._feedback(dx)
-            return z
         H = np.zeros((6, 15))
         H[:, :6] = np.eye(6)
         H, zh, noise = np.delete(H, [2, 5], axis=0), np.delete(z, [2, 5]), np.delete(np.delete(noise, [2, 5], 0),
@@ -291,8 +297,9 @@ class LooseEKF:
     def _innovation(self, fix):
         """INS less fix at the fix's time: (lat, lon, h) in rad, rad, m, then ENU velocity in m/s."""
         lat, lon, h, v = self._at(fix.t)
-        return np.array([float(lat) - fix.lat, math.remainder(float(lon) - fix.lon, 2 * math.pi), float(h) - fix.h,
-                         *(np.asarray(v, dtype=float) - fix.v)])
+        v_fix = np.asarray(fix.v, dtype=float)
+        return kernels.fix_innovation(np.array([lat, lon, h, *v], dtype=float), float(fix.lat), float(fix.lon),
+                                      float(fix.h), v_fix[0], v_fix[1], v_fix[2])
 
     def _kalman(self, z, H, noise):
         """The update of P by innovation `z` (``z = H x + noise``); the estimated error state. Sets :attr:`nis`."""
@@ -303,18 +310,10 @@ class LooseEKF:
 
     def _feedback(self, x):
         """Take the estimated errors out of the INS (closed loop) and reset the error state."""
-        x = np.asarray(x, dtype=float)
-        hold = self.ins.hold_height is not None
-        kernels.feedback(self.state.x, x, hold)
-        # in place: a Navigator's compiled step holds these arrays
-        self.gyro_bias += x[9:12]
-        self.accel_bias += x[12:15]
-        # the stored history moves with the solution, for the next delayed fix
-        if self._hist is not None:
-            self._hist[:, 1:3] -= x[0:2]
-            if not hold:
-                self._hist[:, 3] -= x[2]
-            self._hist[:, 4:7] -= x[3:6]
+        # in place (a Navigator's compiled step holds these arrays); the stored history moves with the
+        # solution, for the next delayed fix
+        kernels.feedback_all(self.state.x, np.ascontiguousarray(x, dtype=float), self.ins.hold_height is not None,
+                             self.gyro_bias, self.accel_bias, self._hist_or_none())
 
     def nees(self, truth, gyro_bias=None, accel_bias=None, states=slice(0, 15)):
         """Normalised estimation error squared against the truth, over `states`."""

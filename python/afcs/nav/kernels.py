@@ -115,7 +115,6 @@ def _skew9(v):
     return 0.0, -v[2], v[1], v[2], 0.0, -v[0], -v[1], v[0], 0.0
 
 
-
 @jit
 def _qmul4(p, q):
     """:func:`qmul` on tuples."""
@@ -563,16 +562,8 @@ def kalman_fix(P, z, R):
     B[:, :n] = P[:m, :]
     B[:, n] = z
     for c in range(n + 1):
-        for i in range(m):
-            a = B[i, c]
-            for k in range(i):
-                a -= L[i, k] * B[k, c]
-            B[i, c] = a / L[i, i]
-        for i in range(m - 1, -1, -1):
-            a = B[i, c]
-            for k in range(i + 1, m):
-                a -= L[k, i] * B[k, c]
-            B[i, c] = a / L[i, i]
+        solve_lower(L, B[:, c])
+        solve_upper_t(L, B[:, c])
     nis = 0.0
     for i in range(m):
         nis += z[i] * B[i, n]
@@ -636,6 +627,26 @@ def nav_errors(x, truth, gb_est, ab_est, gb, ab):
 
 
 @jit
+def solve_lower(L, b):
+    """``L y = b`` for a lower-triangular `L`, `b` overwritten by `y` (a vector, or a column view)."""
+    for i in range(len(b)):
+        a = b[i]
+        for k in range(i):
+            a -= L[i, k] * b[k]
+        b[i] = a / L[i, i]
+
+
+@jit
+def solve_upper_t(L, b):
+    """``L^T y = b`` for a lower-triangular `L`, `b` overwritten by `y`."""
+    for i in range(len(b) - 1, -1, -1):
+        a = b[i]
+        for k in range(i + 1, len(b)):
+            a -= L[k, i] * b[k]
+        b[i] = a / L[i, i]
+
+
+@jit
 def cholesky(A):
     """The lower Cholesky factor of a symmetric `A` (by loops: at 15 x 15 cheaper than LAPACK's call); an
     empty array where `A` is not positive definite."""
@@ -662,16 +673,10 @@ def nees(e, P):
     L = cholesky(P)
     if L.shape[0] == 0:
         return e @ np.linalg.solve(P, e)
-    # forward substitution L y = e: e^T P^-1 e = |y|^2
-    y = np.empty(len(e))
-    out = 0.0
-    for j in range(len(e)):
-        a = e[j]
-        for k in range(j):
-            a -= L[j, k] * y[k]
-        y[j] = a / L[j, j]
-        out += y[j] * y[j]
-    return out
+    # e^T P^-1 e = |y|^2 with L y = e
+    y = e.copy()
+    solve_lower(L, y)
+    return y @ y
 
 
 @jit
@@ -761,10 +766,17 @@ def interval_mean(wf, first):
     trapezoidal, but on the first interval the force at its end only. The specific force JSBSim reports at
     the initial condition is the IC's evaluation (engines before their first update: 0.25 m/s^2 off on the
     B747RECOVER's trim), not the force of the first step, and its half would put 3 mm/s into the velocity."""
-    out = 0.5 * (wf[0] + wf[1])
+    w, f = _interval_mean6(wf, first)
+    return np.array([w[0], w[1], w[2], f[0], f[1], f[2]])
+
+
+@jit
+def _interval_mean6(wf, first):
+    """:func:`interval_mean` as two tuples, rate and force."""
+    w = (0.5 * (wf[0, 0] + wf[1, 0]), 0.5 * (wf[0, 1] + wf[1, 1]), 0.5 * (wf[0, 2] + wf[1, 2]))
     if first:
-        out[3:6] = wf[0, 3:6]
-    return out
+        return w, (wf[0, 3], wf[0, 4], wf[0, 5])
+    return w, (0.5 * (wf[0, 3] + wf[1, 3]), 0.5 * (wf[0, 4] + wf[1, 4]), 0.5 * (wf[0, 5] + wf[1, 5]))
 
 
 @jit
@@ -778,11 +790,7 @@ def onboard_step(mats, biases, states, ps, ndraw_g, z, lever, wf, first, x, prev
     `cov_dt` has run; `out` receives :func:`compensated` (with `sensors`: an interval whose sensors no one
     reads leaves it). ``flags = (has_prev, coning, hold)`` of the INS.
     """
-    w = (0.5 * (wf[0, 0] + wf[1, 0]), 0.5 * (wf[0, 1] + wf[1, 1]), 0.5 * (wf[0, 2] + wf[1, 2]))
-    if first:
-        f = (wf[0, 3], wf[0, 4], wf[0, 5])
-    else:
-        f = (0.5 * (wf[0, 3] + wf[1, 3]), 0.5 * (wf[0, 4] + wf[1, 4]), 0.5 * (wf[0, 5] + wf[1, 5]))
+    w, f = _interval_mean6(wf, first)
     if lever[6] != 0.0:
         f = _lever3(f, w, lever[3:6], lever[7] != 0.0, lever[0:3], ps[0, 0])
         lever[3], lever[4], lever[5] = w
@@ -894,52 +902,81 @@ def history_at(hist, n, t, x):
 
 
 @jit
-def onboard_fix(buf, ints, t, lat, lon, h, ve, vn, vu, r0, r1, r2, r3, r4, r5):
-    """A GNSS fix into the packed LooseEKF of :func:`onboard_interval` (no held height), in place: the
-    covariance propagated to now, the innovation against the INS at the fix's time `t` (its history), the
-    update by ``H = [I 0]`` with the diagonal noise `r` (variances in the filter's units: rad^2, rad^2,
-    m^2, then (m/s)^2 for the east, north and up velocity), the closed-loop feedback into the solution, the bias estimates
-    and the history, and the compensated sensors again (after the first interval). What
-    :meth:`afcs.nav.ekf.LooseEKF.update` does on the same arrays.
+def feedback_all(x, dx, hold, gb, ab, hist):
+    """Closed-loop feedback of a LooseEKF's estimated errors `dx` (15), in place: out of the solution
+    (:func:`feedback`), into the bias estimates `gb`, `ab`, and out of the stored history `hist` (rows of
+    ``(t, lat, lon, h, ve, vn, vu)``; the height left where `hold`), for the next delayed fix."""
+    feedback(x, dx, hold)
+    for i in range(3):
+        gb[i] += dx[9 + i]
+        ab[i] += dx[12 + i]
+    for i in range(hist.shape[0]):
+        hist[i, 1] -= dx[0]
+        hist[i, 2] -= dx[1]
+        if not hold:
+            hist[i, 3] -= dx[2]
+        hist[i, 4] -= dx[3]
+        hist[i, 5] -= dx[4]
+        hist[i, 6] -= dx[5]
 
-    Returns
-    -------
-    float
-        The update's NIS; NaN, with nothing done, when the fix is older than the history kept.
-    """
-    rows = ints[PK_ROWS]
-    hist = buf[ints[_HIST]:ints[_HIST] + 7 * rows].reshape((rows, 7))
-    x = buf[ints[_X]:ints[_X] + 11]
-    ins = history_at(hist, ints[PK_RING], t, x)
-    if len(ins) == 0:
-        return math.nan
-    P = buf[ints[_P]:ints[_P] + 225].reshape((15, 15))
-    acc = buf[ints[_ACC]:ints[_ACC] + 4]
-    o = ints[_SCAL]
-    if acc[0] > 0.0:
-        ekf_propagate(P, x, acc, False, buf[ints[_TAUS]:ints[_TAUS] + 6], buf[ints[_QC]:ints[_QC] + 15])
+
+@jit
+def fix_innovation(ins, lat, lon, h, ve, vn, vu):
+    """INS less fix: ``(lat, lon, h)`` in rad, rad, m (the longitude wrapped to +-pi), then ENU velocity in
+    m/s, from the INS's position and velocity `ins` (6) at the fix's time."""
     z = np.empty(6)
     z[0] = ins[0] - lat
     d = ins[1] - lon
     z[1] = d - 2.0 * math.pi * round(d / (2.0 * math.pi))
     z[2] = ins[2] - h
     z[3], z[4], z[5] = ins[3] - ve, ins[4] - vn, ins[5] - vu
+    return z
+
+
+@jit
+def fix_update(P, x, gb, ab, hist, n, acc, taus, qc, t, lat, lon, h, ve, vn, vu, R, z):
+    """A GNSS position and velocity fix into a LooseEKF without a held height, in place (what
+    :meth:`afcs.nav.ekf.LooseEKF.update` does): the covariance propagated to now over `acc`, the
+    innovation (into `z`, 6) against the INS at the fix's time `t` from the history `hist` (`n` rows
+    written), the update by ``H = [I 0]`` with noise `R` (:func:`kalman_fix`), the feedback
+    (:func:`feedback_all`).
+
+    Returns
+    -------
+    float
+        The update's NIS; NaN, with nothing done, when the fix is older than the history kept.
+    """
+    ins = history_at(hist, n, t, x)
+    if len(ins) == 0:
+        return math.nan
+    if acc[0] > 0.0:
+        ekf_propagate(P, x, acc, False, taus, qc)
+    z[:] = fix_innovation(ins, lat, lon, h, ve, vn, vu)
+    dx, nis = kalman_fix(P, z, R)
+    feedback_all(x, dx, False, gb, ab, hist)
+    return nis
+
+
+@jit
+def onboard_fix(buf, ints, t, lat, lon, h, ve, vn, vu, r0, r1, r2, r3, r4, r5):
+    """:func:`fix_update` on the packed LooseEKF of :func:`onboard_interval`, with the diagonal noise `r`
+    (variances in the filter's units: rad^2, rad^2, m^2, then (m/s)^2 for the east, north and up
+    velocity); then the compensated sensors again (after the first interval) and the fix marked for the
+    next log. The NIS, or NaN for a fix older than the history kept."""
+    rows = ints[PK_ROWS]
+    x = buf[ints[_X]:ints[_X] + 11]
+    gb, ab = buf[ints[_GB]:ints[_GB] + 3], buf[ints[_AB]:ints[_AB] + 3]
     R = np.zeros((6, 6))
     R[0, 0], R[1, 1], R[2, 2], R[3, 3], R[4, 4], R[5, 5] = r0, r1, r2, r3, r4, r5
-    dx, nis = kalman_fix(P, z, R)
-    feedback(x, dx, False)
-    buf[ints[_GB]:ints[_GB] + 3] += dx[9:12]
-    buf[ints[_AB]:ints[_AB] + 3] += dx[12:15]
-    for i in range(rows):
-        hist[i, 1] -= dx[0]
-        hist[i, 2] -= dx[1]
-        hist[i, 3] -= dx[2]
-        hist[i, 4] -= dx[3]
-        hist[i, 5] -= dx[4]
-        hist[i, 6] -= dx[5]
+    nis = fix_update(buf[ints[_P]:ints[_P] + 225].reshape((15, 15)), x, gb, ab,
+                     buf[ints[_HIST]:ints[_HIST] + 7 * rows].reshape((rows, 7)), ints[PK_RING], buf[ints[_ACC]:ints[_ACC] + 4],
+                     buf[ints[_TAUS]:ints[_TAUS] + 6], buf[ints[_QC]:ints[_QC] + 15], t, lat, lon, h, ve, vn, vu, R,
+                     np.empty(6))
+    if math.isnan(nis):
+        return nis
+    o = ints[_SCAL]
     if ints[PK_K] > 1:
-        compensated(x, buf[ints[_INC]:ints[_INC] + 6], buf[ints[_GB]:ints[_GB] + 3], buf[ints[_AB]:ints[_AB] + 3],
-                    buf[o + 2], buf[ints[_OUT]:ints[_OUT] + 6])
+        compensated(x, buf[ints[_INC]:ints[_INC] + 6], gb, ab, buf[o + 2], buf[ints[_OUT]:ints[_OUT] + 6])
     buf[o + 3], buf[o + 4] = 1.0, nis
     return nis
 
