@@ -1,6 +1,7 @@
 """The afcs command: listings, runs, bad input, bench."""
 
 import json
+import math
 import subprocess
 import sys
 
@@ -188,24 +189,25 @@ def test_bench_scenarios_json():
 
 
 def test_bench_nav_json():
-    p = afcs("bench", "--nav", "--json", "--duration", "1")
+    p = afcs("bench", "--nav", "--json", "--duration", "5")
     assert p.returncode == 0, p.stderr
     rows = json.loads(p.stdout)["rows"]
     assert [r["imu_hz"] for r in rows] == [100.0, 200.0, 400.0]
     for r in rows:
-        assert r["steps"] == int(r["imu_hz"]) and r["chain_steps_per_s"] > 0 and r["mechanisation_steps_per_s"] > 0
+        assert r["steps"] == 5 * int(r["imu_hz"]) and r["chain_steps_per_s"] > 0 and r["mechanisation_steps_per_s"] > 0
         # no comparison of the two speeds: over 100-400 steps the compiled chain and the strapdown alone
         # are within each other's run-to-run spread (a clean clone once timed the chain the faster)
         assert r["real_time_factor"] == pytest.approx(r["chain_steps_per_s"] / r["imu_hz"])
     loop = json.loads(p.stdout)["in_loop"]
     assert [r["imu_hz"] for r in loop] == [40.0, 120.0]
     for r in loop:
-        # times are the benchmark's to report, not a test's to compare (the chain costs a tenth to a fifth
-        # of the loop, within a second's run-to-run spread): the share is the median of the chunks' ratios
-        assert r["cpu_with_s"] > 0 and r["cpu_without_s"] > 0 and r["chunks"] == 1
-        assert r["share_p10"] <= r["share"] <= r["share_p90"]
-        # an IMU interval at 40 or 120 Hz over 1 s, with logs at 10 Hz among them
-        assert r["steps"] == int(r["imu_hz"]) + 1 and 0 < r["navigator_wall_s"]
+        # times are the benchmark's to report, not a test's to compare (the chain costs a tenth to a third
+        # of the loop, within a chunk's run-to-run spread): the share is the median of the chunks' ratios
+        # (5 s in chunks of 2 s: three), inside their spread, and a ratio of CPU times (above -100 %)
+        assert r["cpu_with_s"] > 0 and r["cpu_without_s"] > 0 and r["chunks"] == 3
+        assert math.isfinite(r["share"]) and -1.0 < r["share_p10"] <= r["share"] <= r["share_p90"]
+        # an IMU interval at 40 or 120 Hz over 5 s, with logs at 10 Hz among them
+        assert r["steps"] == 5 * int(r["imu_hz"]) + 1 and 0 < r["navigator_wall_s"]
         assert r["plain_step_us"] > 0 and r["log_step_us"] > 0
 
 
@@ -467,3 +469,13 @@ def test_tune_refuses_bad_input_in_one_line(args, says, capsys):
     assert code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err and says in err[-1]
+
+
+def test_bench_gym_without_gymnasium_is_one_line_and_exit_2(monkeypatch, capsys):
+    """gymnasium is an optional extra: without it `afcs bench --gym` says so in one line, exit 2."""
+    for name in [m for m in sys.modules if m == "afcs.gym" or m.startswith("afcs.gym.")]:
+        monkeypatch.delitem(sys.modules, name)
+    monkeypatch.setitem(sys.modules, "gymnasium", None)
+    assert main(["bench", "--gym", "--duration", "1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["afcs bench --gym: afcs.gym needs gymnasium: pip install 'afcs[gym]'"]

@@ -361,12 +361,13 @@ def _navigator_steps(imu_hz, seconds):
 
     times, step = [], Navigator.step_vector
 
-    # timed on the step the Simulation calls (the vector step), marked as standing for the same step
+    # timed on the step the Simulation calls (the vector step), marked as standing for the same step; the
+    # step's count (1: the reset's instant) and the navigator's fix and log periods say its kind
     @vector_step_of(Navigator.step)
     def timed(self, t, v):
         t0 = time.perf_counter()
         out = step(self, t, v)
-        times.append((time.perf_counter() - t0))
+        times.append((self._k, self._every, self._log_every, time.perf_counter() - t0))
         return out
 
     Navigator.step_vector = timed
@@ -374,22 +375,12 @@ def _navigator_steps(imu_hz, seconds):
         fly_profile(NavSettings(imu_hz=imu_hz), seconds)
     finally:
         Navigator.step_vector = step
-    # the kind of each step from its count (1 the reset's instant): what the Navigator's periods make it
-    d = NavSettings()
-    every, log_every = int(round(imu_hz / d.gnss_hz)), max(1, int(round(imu_hz / d.log_hz)))
     kinds = {"plain": [], "log": [], "fix": []}
-    for k, dt in enumerate(times[1:], start=2):
+    for k, every, log_every, dt in times[1:]:
         kind = "fix" if every and (k - 1) % every == 0 else "log" if (k - 1) % log_every == 0 else "plain"
         kinds[kind].append(dt * 1e6)
     return {f"{kind}_step_us": statistics.median(v) if v else math.nan for kind, v in kinds.items()} | \
-        {"steps": len(times), "navigator_wall_s": sum(times)}
-
-
-def _percentile(values, q):
-    """The `q` th percentile of `values` (numpy's linear interpolation), imported where it is needed."""
-    import numpy as np
-
-    return float(np.percentile(values, q))
+        {"steps": len(times), "navigator_wall_s": sum(t[3] for t in times)}
 
 
 def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):
@@ -427,9 +418,10 @@ def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):
     if not ratios:              # no chunk took measurable time
         return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": math.nan, "share_p10": math.nan,
                 "share_p90": math.nan, "chunks": 0}
-    return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": statistics.median(ratios) - 1.0,
-            "share_p10": _percentile(ratios, 10) - 1.0, "share_p90": _percentile(ratios, 90) - 1.0,
-            "chunks": len(ratios)}
+    r = sorted(ratios)
+    return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": statistics.median(r) - 1.0,
+            "share_p10": r[int(0.1 * (len(r) - 1))] - 1.0, "share_p90": r[int(math.ceil(0.9 * (len(r) - 1)))] - 1.0,
+            "chunks": len(r)}
 
 
 def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.0)):
@@ -691,12 +683,12 @@ def bench_b747(scenario="recover-nominal", repeat=3):
     for _ in range(repeat):
         spent = {"cpu": 0.0, "steps": 0, "sim": None}
 
-        def timed(self, duration, *args, _spent=spent, **kwargs):
+        def timed(self, duration, *args, **kwargs):
             t0 = time.process_time()
             res = run(self, duration, *args, **kwargs)
-            _spent["cpu"] += time.process_time() - t0
-            _spent["steps"] += int(round((res.t_end - float(res.timeseries["t"].iloc[0])) / self.dt))
-            _spent["sim"] = self
+            spent["cpu"] += time.process_time() - t0
+            spent["steps"] += int(round((res.t_end - float(res.timeseries["t"].iloc[0])) / self.dt))
+            spent["sim"] = self
             return res
 
         Simulation.run = timed
@@ -753,8 +745,7 @@ class GymBenchResult:
         the same instance, what an RL loop pays an episode: fastest of the repeats' medians). CPU time.
     repeat : int
     skipped : list of str
-        Environments not measured, and why (gymnasium-jsbsim not installed; an env whose module does not
-        import).
+        Environments not measured, and why (gymnasium-jsbsim not installed).
     gymnasium_jsbsim : str or None
         gymnasium-jsbsim's version, None when it is not installed.
     """
@@ -773,16 +764,22 @@ def _ms(t0):
     return 1000.0 * (time.process_time() - t0)
 
 
-def _gym_case_afcs(env_id, residual, seed):
-    """``(make, first reset, env, JSBSim dt, JSBSim steps per env step, raw stepper)`` of one of ours."""
+def _made_and_reset(env_id, seed, **kwargs):
+    """``(env, make ms, first reset ms)``: gymnasium.make of `env_id` with `kwargs`, then its first seeded
+    reset, each timed (CPU)."""
     import gymnasium as gym
 
     t0 = time.process_time()
-    env = gym.make(env_id, residual_to=residual)
+    env = gym.make(env_id, **kwargs)
     make = _ms(t0)
     t0 = time.process_time()
     env.reset(seed=seed)
-    first = _ms(t0)
+    return env, make, _ms(t0)
+
+
+def _gym_case_afcs(env_id, residual, seed):
+    """``(make, first reset, env, JSBSim dt, JSBSim steps per env step, raw stepper)`` of one of ours."""
+    env, make, first = _made_and_reset(env_id, seed, residual_to=residual)
     u = env.unwrapped
     return make, first, env, u._sim.dt, u._steps, lambda: _raw_stepper(u._sim)
 
@@ -820,17 +817,10 @@ def _gym_jsbsim_rate(hz):
 
 def _gym_case_gym_jsbsim(env_id, seed):
     """The same for gymnasium-jsbsim's environment at :data:`GYM_JSBSIM_SIM_HZ`."""
-    import gymnasium as gym
-
     import gymnasium_jsbsim  # noqa: F401  (registers its environments)
 
     with _quiet_stdout(), _gym_jsbsim_rate(GYM_JSBSIM_SIM_HZ):
-        t0 = time.process_time()
-        env = gym.make(env_id, agent_interaction_freq=GYM_JSBSIM_AGENT_HZ)
-        make = _ms(t0)
-        t0 = time.process_time()
-        env.reset(seed=seed)
-        first = _ms(t0)
+        env, make, first = _made_and_reset(env_id, seed, agent_interaction_freq=GYM_JSBSIM_AGENT_HZ)
     u = env.unwrapped
     fdm = u.sim.jsbsim
     return make, first, env, fdm.get_delta_t(), u.sim_steps_per_agent_step, lambda: (fdm.run, 1)

@@ -671,7 +671,13 @@ def cmd_bench(args):
 
     if args.gym:
         seconds = args.duration
-        res = bench_gym(duration=seconds, repeat=args.repeat or 3)
+        try:
+            res = bench_gym(duration=seconds, repeat=args.repeat or 3)
+        except ModuleNotFoundError as e:
+            if e.name != "gymnasium":
+                raise
+            print(f"afcs bench --gym: {e.msg}", file=sys.stderr)
+            return 2
         if args.json:
             print(json.dumps(_jsonable({**res.to_dict(), "simulated_s": seconds}), indent=2))
             return 0
@@ -681,9 +687,9 @@ def cmd_bench(args):
               f"{'JSBSim steps/s':>14} {'raw steps/s':>11} {'ratio to raw':>12} {'overhead us':>11} "
               f"{'1st reset ms':>12} {'new env ms':>10} {'reset ms':>8}")
         for r in res.rows:
-            env = r["env"] if r["package"] == "afcs" else r["env"].replace("-Shaping.STANDARD-NoFG-v0", "")[7:]
-            new_env = "-" if r["first_reset_ms"] is None or not math.isfinite(r["first_reset_ms"]) \
-                else f"{r['first_reset_ms']:.1f}"
+            env = r["env"] if r["package"] == "afcs" else \
+                r["env"].removeprefix("JSBSim-").removesuffix("-Shaping.STANDARD-NoFG-v0")
+            new_env = f"{r['first_reset_ms']:.1f}" if math.isfinite(r["first_reset_ms"]) else "-"
             print(f"{r['package']:<17} {env[:24]:<24} {r['mode']:<8} {r['jsbsim_hz']:9.0f} {r['agent_hz']:8.0f} "
                   f"{r['env_steps_per_s']:11.0f} {r['jsbsim_steps_per_s']:14.0f} {r['raw_steps_per_s']:11.0f} "
                   f"{r['ratio_to_raw']:12.2f} {r['env_overhead_us']:11.0f} {r['first_reset_cold_ms']:12.1f} "

@@ -23,7 +23,7 @@ from __future__ import annotations
 try:
     import gymnasium
 except ModuleNotFoundError as exc:        # an optional extra: say how to get it
-    raise ModuleNotFoundError("afcs.gym needs gymnasium: pip install 'afcs[gym]'") from exc
+    raise ModuleNotFoundError("afcs.gym needs gymnasium: pip install 'afcs[gym]'", name="gymnasium") from exc
 
 #: Environment id -> entry point.
 ENVIRONMENTS = {
