@@ -72,10 +72,21 @@ def test_bad_failures_and_actions_raise_clear_errors(env):
         CH47SlungLoadEnv(failures=("rotor-loss",))
     with pytest.raises(UnknownNameError, match="hook-release"):     # the error lists the known ones
         env.reset(seed=0, options={"failure": "cable-cut"})
-    with pytest.raises(ParameterError, match="outside its declared range"):
+    with pytest.raises(ParameterError, match=r"size = 0.5: must lie in \[1, 1\]"):
         env.reset(seed=0, options={"failure": "hook-release", "size": 0.5})
-    with pytest.raises(ParameterError, match="outside the episode"):
+    with pytest.raises(ParameterError, match=rf"failure time = {env.episode_s} s: must lie in \[0, {env.episode_s:g}\) s"):
         env.reset(seed=0, options={"failure": "sling-break", "time": env.episode_s})
+    # the pair's own failures: one hook or one sling, all the way
+    from afcs.gym.core import FailureMode
+
+    for channels, size in (((("hook3",),), (1.0, 1.0)), ((("hook1", "front-left"),), (1.0, 1.0)),
+                           ((("front-left",),), (0.5, 1.0))):
+        with pytest.raises(ParameterError, match="failure mode 'mine'"):
+            CH47SlungLoadEnv(failures=(FailureMode("mine", channels, size),))
+    for kw in ({"failure_time": (1.0,)}, {"failure_time": "soon"}, {"failure_time": (1.0, "x")},
+               {"episode_s": float("inf")}, {"load_kg": True}):
+        with pytest.raises(ParameterError, match=next(iter(kw))):
+            CH47SlungLoadEnv(**kw)
     with pytest.raises(ParameterError, match="not among"):
         env.reset(seed=0, options={"failure": "sling-break", "channels": ("hook1",)})
     with pytest.raises(ParameterError, match="speed_kt"):

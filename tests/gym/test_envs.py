@@ -153,12 +153,15 @@ def test_bad_input_gets_a_clear_error():
         QballX4HoverEnv(failures=("wing-loss",))
     with pytest.raises(UnknownNameError, match="wing-loss"):
         env.reset(seed=0, options={"failure": "wing-loss"})
-    with pytest.raises(ParameterError, match="outside its declared range"):
+    with pytest.raises(ParameterError, match=r"size = 1.5: must lie in \[0.5, 1\]"):
         env.reset(seed=0, options={"failure": "rotor-loss", "size": 1.5})
-    with pytest.raises(ParameterError, match="outside the episode"):
+    with pytest.raises(ParameterError, match=r"failure time = 99.0 s: must lie in \[0, 10\) s"):
         env.reset(seed=0, options={"failure": "rotor-loss", "time": 99.0})
-    with pytest.raises(ParameterError, match="not a number"):
-        env.reset(seed=0, options={"failure": "rotor-loss", "size": "big"})
+    for bad in ("big", "0.7", True, None, float("nan")):
+        with pytest.raises(ParameterError, match="not a real number|must be finite"):
+            env.reset(seed=0, options={"failure": "rotor-loss", "size": bad})
+    # numpy's numbers are numbers
+    env.reset(seed=0, options={"failure": "rotor-loss", "size": np.float32(0.75), "time": np.int64(2)})
     with pytest.raises(ParameterError, match="unknown reset option"):
         env.reset(seed=0, options={"fialure": "rotor-loss"})
     with pytest.raises(ParameterError, match="residual_to"):
@@ -313,6 +316,20 @@ def test_the_constructors_refuse_what_they_cannot_fly():
             QballX4HoverEnv(no_failure_probability=p)
     with pytest.raises(TypeError, match="abstract"):
         AfcsEnv()
+    # failures: a sequence, not a name read letter by letter
+    with pytest.raises(ParameterError, match="a sequence of failure names"):
+        QballX4HoverEnv(failures="rotor-loss")
+    # a failure mode of the user's own is checked where it is made
+    from afcs.gym.core import FailureMode
+
+    rotor = "failures/rotor[1]/effectiveness"
+    for kw, msg in (({"channels": (rotor,)}, "alternatives"), ({"channels": rotor}, "alternatives"),
+                    ({"channels": ((rotor,),), "size": ("a", 1.0)}, "not a real number"),
+                    ({"channels": ((rotor,),), "size": (0.5,)}, "range"),
+                    ({"channels": ((rotor,),), "size": (0.9, 0.5)}, "low end above"),
+                    ({"channels": ((rotor,),), "size": (0.5, 0.9), "values": (1.0,)}, "value = 1.0")):
+        with pytest.raises(ParameterError, match=msg):
+            FailureMode("mine", **({"size": (0.5, 0.9)} | kw))
 
 
 def test_the_quadrotor_s_pwm_bound_is_the_model_s():

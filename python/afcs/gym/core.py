@@ -35,6 +35,7 @@ import numpy as np
 
 from ..errors import ParameterError, UnknownNameError
 from ..laws.base import Law, vector_step_of
+from ..validation import check_real
 
 
 @dataclass(frozen=True)
@@ -86,17 +87,21 @@ class FailureMode:
     values: tuple = ()
 
     def __post_init__(self):
-        lo, hi = self.size
-        if not lo <= hi or any(not lo <= v <= hi for v in self.values):
-            raise ParameterError(f"failure mode {self.name!r}: size range {self.size} or values {self.values}")
-
-
-def _number(value, what):
-    """`value` as a float, or a ParameterError that says what it should have been."""
-    try:
-        return float(value)
-    except (TypeError, ValueError):
-        raise ParameterError(f"{what} {value!r} is not a number") from None
+        what = f"failure mode {self.name!r}"
+        if not isinstance(self.name, str) or not self.name:
+            raise ParameterError(f"failure mode name {self.name!r}: a non-empty string")
+        # alternatives of channel sets: a flat tuple of names (or a name) would be read letter by letter
+        if isinstance(self.channels, str) or not self.channels or any(
+                isinstance(alt, str) or not alt or any(not isinstance(c, str) for c in alt) for alt in self.channels):
+            raise ParameterError(f"{what}: channels {self.channels!r} must be alternatives, each a tuple of "
+                                 f"channel names, e.g. (('failures/rotor[1]/effectiveness',),)")
+        if isinstance(self.size, str) or len(self.size) != 2:
+            raise ParameterError(f"{what}: size {self.size!r} must be a (low, high) range")
+        lo, hi = (check_real(f"{what} size", v) for v in self.size)
+        if not lo <= hi:
+            raise ParameterError(f"{what}: size range {self.size} has its low end above its high end")
+        for v in self.values:
+            check_real(f"{what} value", v, "", lo, hi)
 
 
 class _Held(Law):
@@ -199,8 +204,9 @@ class AfcsEnv(gym.Env, metaclass=ABCMeta):
             raise ParameterError(f"residual_to {residual_to!r}: None (direct commands) or 'baseline'")
         if render_mode is not None:
             raise ParameterError(f"render_mode {render_mode!r}: these environments do not render")
-        if not 0.0 <= _number(no_failure_probability, "no_failure_probability") <= 1.0:
-            raise ParameterError(f"no_failure_probability {no_failure_probability!r} must lie in [0, 1]")
+        check_real("no_failure_probability", no_failure_probability, "", 0.0, 1.0)
+        if isinstance(failures, (str, FailureMode)):
+            raise ParameterError(f"failures {failures!r}: a sequence of failure names or FailureModes")
         known = {f.name: f for f in type(self).failures}
         modes = []
         for n in (list(known) if failures is None else list(failures)):
@@ -289,19 +295,18 @@ class AfcsEnv(gym.Env, metaclass=ABCMeta):
             mode = self.failure_modes[int(rng.integers(len(self.failure_modes)))]
         lo, hi = mode.size
         if "size" in options:
-            size = _number(options["size"], "failure size")
+            size = check_real(f"failure {mode.name!r} size", options["size"], "", lo, hi)
         elif mode.values:
             size = float(mode.values[int(rng.integers(len(mode.values)))])
         else:
             size = float(lo + (hi - lo) * rng.random())
-        if not (lo <= size <= hi and math.isfinite(size)):
-            raise ParameterError(f"failure {mode.name!r}: size {size!r} outside its declared range [{lo:g}, {hi:g}]")
         if mode.values and size not in mode.values:
             raise ParameterError(f"failure {mode.name!r}: size {size!r} is not one of {mode.values}")
         t_lo, t_hi = self.failure_time
-        t = _number(options["time"], "failure time") if "time" in options else float(t_lo + (t_hi - t_lo) * rng.random())
-        if not (0.0 <= t < self.episode_s and math.isfinite(t)):
-            raise ParameterError(f"failure time {t!r} s outside the episode [0, {self.episode_s:g}) s")
+        if "time" in options:
+            t = check_real("failure time", options["time"], "s", 0.0, self.episode_s, open_high=True)
+        else:
+            t = float(t_lo + (t_hi - t_lo) * rng.random())
         if "channels" in options:
             channels = tuple(options["channels"])
             if channels not in mode.channels:

@@ -19,7 +19,8 @@ import pandas as pd
 from ..assess.criteria import ADS33_FAILURE_TRANSIENTS
 from ..errors import ParameterError
 from ..units import KT
-from .core import AfcsEnv, Channel, FailureMode, _number
+from ..validation import check_real
+from .core import AfcsEnv, Channel, FailureMode
 
 DEG = math.pi / 180.0
 
@@ -231,20 +232,17 @@ class CH47SlungLoadEnv(AfcsEnv):
                  episode_s=None, failure_time=None):
         checks = (("speed_kt", speed_kt, 0.0, LOW_SPEED_KT), ("load_kg", load_kg, 2000.0, 10000.0),
                   ("altitude_m", altitude_m, 50.0, 3000.0), ("reaction_s", reaction_s, 0.0, 5.0))
+        unit = {"speed_kt": "kt", "load_kg": "kg", "altitude_m": "m", "reaction_s": "s"}
         for name, v, lo, hi in checks:
-            if not (isinstance(v, (int, float)) and lo <= v <= hi):
-                raise ParameterError(f"{name} {v!r} outside [{lo:g}, {hi:g}]")
-        if suspension not in (2, 3):
+            check_real(name, v, unit[name], lo, hi)
+        if suspension not in (2, 3) or isinstance(suspension, bool):
             raise ParameterError(f"suspension {suspension!r}: 2 or 3 points")
         if episode_s is not None:
-            if not (isinstance(episode_s, (int, float)) and 0.0 < episode_s < math.inf):
-                raise ParameterError(f"episode_s {episode_s!r} must be a positive number of seconds")
-            self.episode_s = float(episode_s)
+            self.episode_s = check_real("episode_s", episode_s, "s", 0.0, math.inf, open_low=True)
         if failure_time is not None:
-            try:
-                lo, hi = (_number(x, "failure_time") for x in failure_time)
-            except TypeError:
-                raise ParameterError(f"failure_time {failure_time!r}: a pair of times, s") from None
+            if isinstance(failure_time, str) or not hasattr(failure_time, "__len__") or len(failure_time) != 2:
+                raise ParameterError(f"failure_time {failure_time!r}: a pair of times, s")
+            lo, hi = (check_real("failure_time", x, "s") for x in failure_time)
             if not 0.0 <= lo <= hi < self.episode_s:
                 raise ParameterError(f"failure_time {failure_time!r} must lie in [0, {self.episode_s:g}) s")
             self.failure_time = (lo, hi)
@@ -255,6 +253,18 @@ class CH47SlungLoadEnv(AfcsEnv):
         self.speed_kt, self.load_kg, self.suspension = float(speed_kt), float(load_kg), int(suspension)
         self.altitude_m, self.reaction_s = float(altitude_m), float(reaction_s)
         self._trim = None
+
+    def _check_declared(self, modes):
+        """The pair's failures are no JSBSim channels: a mode opens one hook or parts one sling (any of
+        :data:`_HOOKS`, :data:`_SLINGS`), alone, all the way (size and values 1)."""
+        for mode in modes:
+            for alt in mode.channels:
+                if len(alt) != 1 or alt[0] not in _HOOKS + _SLINGS:
+                    raise ParameterError(f"failure mode {mode.name!r}: channels {alt!r}: one of "
+                                         f"{', '.join(_HOOKS + _SLINGS)}, alone")
+            if tuple(mode.size) != (1.0, 1.0) or tuple(mode.values) not in ((), (1.0,)):
+                raise ParameterError(f"failure mode {mode.name!r}: a hook opens or a sling parts all the way "
+                                     f"(size (1, 1)), not {mode.size!r}")
 
     # -- the episode's pair ---------------------------------------------------
     def _build(self):

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import math
 
-from ..errors import ParameterError
 from ..sim.conditions import AttitudeLimit, LoadLimit
 from ..units import KT
+from ..validation import check_real
 from .core import AfcsEnv, Channel, FailureMode
 
 DEG = math.pi / 180.0
@@ -106,8 +106,7 @@ class B747RecoverEnv(AfcsEnv):
         ranges = {p.name: (p.min, p.max) for p in RecoverScenario.parameters}
         for name, value in (("weight_t", weight_t), ("cruise_kias", cruise_kias)):
             lo, hi = ranges[name]
-            if not (isinstance(value, (int, float)) and lo <= value <= hi):
-                raise ParameterError(f"{name} {value!r} outside [{lo:g}, {hi:g}]")
+            check_real(name, value, "t" if name == "weight_t" else "kt", lo, hi)
         self.weight_t, self.cruise_kias = float(weight_t), float(cruise_kias)
         self._trim = None
 
