@@ -64,7 +64,10 @@ def test_minimum_jerk_passes_its_waypoints_at_rest_with_consistent_derivatives()
         lo, mid, hi = (np.array(minimum_jerk(times, pts, t + d)) for d in (-h, 0.0, h))
         assert mid[3:6] == pytest.approx((hi[0:3] - lo[0:3]) / (2 * h), rel=1e-6, abs=1e-8)
         assert mid[6:9] == pytest.approx((hi[3:6] - lo[3:6]) / (2 * h), rel=1e-6, abs=1e-7)
-    assert Waypoints(times, pts)(2.9).pos == minimum_jerk(times, pts, 2.9)[0:3]
+    # the reference flies the textbook minimum-jerk blend between its waypoints, rest to rest
+    tau = (2.9 - 2.0) / 1.5
+    blend = 10 * tau ** 3 - 15 * tau ** 4 + 6 * tau ** 5
+    assert Waypoints(times, pts)(2.9).pos == pytest.approx(tuple(pts[1] + (pts[2] - pts[1]) * blend), abs=1e-12)
 
 
 def test_a_waypoints_reference_flies_as_any_other_callable_does():
@@ -91,3 +94,16 @@ def test_use_gains_keeps_the_integrals_within_their_new_bounds():
     law.use_gains(tight)
     assert law._integral[0] == pytest.approx(2.0 / 4.0) and law._integral[2] == pytest.approx(
         s.vertical.i_limit / s.vertical.ki)
+
+
+def test_the_mixing_s_effectiveness_is_a_number_in_0_1():
+    """The PWMs are divided by the effectiveness: 0, a negative, above 1, a NaN or a string is refused."""
+    from afcs.errors import ParameterError
+
+    law = CascadedPID(GEO, Waypoints([0.0], [(0.0, 0.0, -1.0)]), heading=0.0)
+    law.effectiveness = 0.6
+    assert law.effectiveness == 0.6
+    for bad in (0.0, -0.5, 1.2, float("nan"), "half"):
+        with pytest.raises(ParameterError, match="effectiveness"):
+            law.effectiveness = bad
+    assert law.effectiveness == 0.6

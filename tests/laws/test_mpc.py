@@ -142,9 +142,9 @@ def test_compiled_stages_are_the_interpreted_ones(model, monkeypatch):
     rows = [k for k in range(len(model.states)) if model.states[k] not in ("lat", "lon")]
     assert np.allclose(ref[2][rows], fd[rows], rtol=1e-5, atol=1e-6 * np.abs(fd).max())
     assert np.abs(ref[2]).max() > 1.0                                     # the PWMs move the state
-    if mpc.shutil.which("gcc") is None and mpc.shutil.which("cc") is None:
-        return                                                            # nothing to compare with
-    monkeypatch.undo()
+    monkeypatch.undo()                    # the interpreted stages were forced: no compiler to find
+    if mpc.find_compiler() is None:
+        pytest.skip("no C compiler ($CC, gcc or cc) to compile the stages the interpreted ones are compared with")
     monkeypatch.setattr(mpc, "_STAGES", {})
     # the machine's cache, which the book case's runs share: compiling anew here would cost 16-23 s a run
     c_mpc, c_mhe, compiled = mpc.stages(model, frame)
@@ -210,3 +210,19 @@ def test_settings_are_checked():
         MovingHorizonEstimator(load("QballX4", bare=True), 0.03, LocalFrame(LAB_LAT, LAB_LON))
     with pytest.raises(ParameterError, match="solver"):
         get_scenario("qballx4-mpc-fault").run(solver="newton")
+    for bad in ("0.1", float("nan"), 0.0):
+        with pytest.raises(ParameterError, match="interval"):
+            MPCSettings(interval=bad)
+    for bad in (None, 3):
+        with pytest.raises(ParameterError, match="qp_solver"):
+            MPCSettings(qp_solver=bad)
+    # IPOPT needs no QP solver: a missing conic plugin does not stop it
+    assert MPCSettings.ipopt(qp_solver="nope").solver == "ipopt"
+    # an MHE interval shorter than a law step is no whole number of steps either
+    from afcs.laws.mpc import MHESettings
+
+    with pytest.raises(ParameterError, match="MHESettings.interval"):
+        MHESettings(interval="0.1")
+    with pytest.raises(ParameterError, match="whole number"):
+        MovingHorizonEstimator(load("QballX4", bare=True), 0.02, LocalFrame(LAB_LAT, LAB_LON),
+                               MHESettings(interval=0.01))

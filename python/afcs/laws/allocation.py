@@ -210,15 +210,9 @@ class Allocator:
             self._effort_key, self._W = key, np.diag(we) * self.effort
         return self._W, self._W @ pref
 
-    def _solve(self, daqp, H, f, lo, hi, A=None, blo=None, bhi=None):
-        """DAQP on bounds (and two-sided rows A); None if it does not converge."""
-        n = len(lo)
-        if A is None or A.shape[0] == 0:
-            A, bu, bl, sense = self._A0, hi, lo, self._sense
-        else:
-            bu, bl = np.concatenate([hi, bhi]), np.concatenate([lo, blo])
-            sense = np.zeros(n + A.shape[0], dtype=np.int32)
-        return self._daqp(daqp, H, f, A, bu, bl, sense)
+    def _solve(self, daqp, H, f, lo, hi):
+        """DAQP on bounds alone (rows go through :meth:`_solve_rows`); None if it does not converge."""
+        return self._daqp(daqp, H, f, self._A0, hi, lo, self._sense)
 
     def _solve_rows(self, daqp, H, f, A, bounds, n, blo, bhi):
         """:meth:`_solve` with rows `A` (at most m): `bounds` the bounds followed by m spare entries."""

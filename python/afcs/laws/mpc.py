@@ -68,7 +68,7 @@ import casadi as ca
 import numpy as np
 
 from ..errors import ParameterError
-from ..validation import check_numbers
+from ..validation import check_numbers, check_real
 from .base import Law
 
 #: Parameter names of alpha, the fault matrix of eq. (65), in rotor order.
@@ -376,11 +376,12 @@ class MPCSettings:
         if not (self.rate_hz > 0.0 and 0.0 < self.max_tilt < 1.5):
             raise ParameterError(f"MPCSettings: rate_hz {self.rate_hz} must be positive, max_tilt {self.max_tilt} "
                                  f"in (0, 1.5) rad")
-        if self.interval is not None and not self.interval > 0.0:
-            raise ParameterError(f"MPCSettings.interval = {self.interval!r}: positive (s), or None")
-        if self.solver not in self.SOLVERS:
+        if self.interval is not None:
+            check_real("MPCSettings.interval", self.interval, "s", 0.0, math.inf, open_low=True)
+        if not isinstance(self.solver, str) or self.solver not in self.SOLVERS:
             raise ParameterError(f"MPCSettings.solver = {self.solver!r}: one of {', '.join(self.SOLVERS)}")
-        if not ca.has_conic(self.qp_solver):
+        # the QP solver serves the real-time iteration only: IPOPT's settings need no conic plugin
+        if self.solver == "rti" and not (isinstance(self.qp_solver, str) and ca.has_conic(self.qp_solver)):
             raise ParameterError(f"MPCSettings.qp_solver = {self.qp_solver!r}: not a CasADi conic here")
 
     @property
@@ -733,8 +734,8 @@ class MHESettings:
         if not (0.0 < self.alpha_min < 1.0 and self.tol > 0.0 and self.alpha_step >= 0.0 and min(self.sigma_position, self.sigma_velocity, self.sigma_attitude,
                                                    self.sigma_rate, self.sigma_alpha) > 0.0):
             raise ParameterError("MHESettings: alpha_min in (0, 1), tol and every sigma positive, alpha_step >= 0")
-        if self.interval is not None and not self.interval > 0.0:
-            raise ParameterError(f"MHESettings.interval = {self.interval!r}: positive (s), or None")
+        if self.interval is not None:
+            check_real("MHESettings.interval", self.interval, "s", 0.0, math.inf, open_low=True)
 
 
 class MovingHorizonEstimator:
@@ -779,7 +780,7 @@ class MovingHorizonEstimator:
         self.settings = s = settings or MHESettings()
         interval = s.interval if s.interval is not None else self.dt
         self.per_sample = max(1, round(interval / self.dt))
-        if abs(self.per_sample * self.dt - interval) > 1e-9 * interval and interval > self.dt:
+        if abs(self.per_sample * self.dt - interval) > 1e-9 * interval:
             raise ParameterError(f"MHESettings.interval {interval} s: not a whole number of law samples of {dt} s")
         #: Levenberg-Marquardt steps per call: a sample's max_iter spread over its law samples
         self.steps_per_call = -(-s.max_iter // self.per_sample)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from ..validation import check_numbers
+from ..validation import check_numbers, check_real
 from .base import Law, vector_step_of
 from .pid import PIDGains
 from .references import Waypoints
@@ -173,7 +173,8 @@ class CascadedPID(Law):
 
     @effectiveness.setter
     def effectiveness(self, value):
-        self._effectiveness = float(value)
+        # the PWMs are divided by it: 0, a negative or a NaN would reach JSBSim as commands
+        self._effectiveness = check_real("effectiveness", value, "", 0.0, 1.0, open_low=True)
         self._par[_kernels().CPID_PARAMS.index("effectiveness")] = self._effectiveness
 
     @property

@@ -30,11 +30,6 @@ from .base import Law, vector_step_of
 PHASES = ("normal", "recovery", "straight-and-level", "turn", "localiser", "glideslope", "final")
 
 
-def _wrap(a):
-    """Angle in (-pi, pi]."""
-    return math.atan2(math.sin(a), math.cos(a))
-
-
 def _clip(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
 

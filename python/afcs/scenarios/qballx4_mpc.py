@@ -57,9 +57,8 @@ class MPCFaultScenario(Scenario):
         from ..sim.simulation import Simulation
 
         alpha = _alpha(params["alpha"])
-        if params["solver"] not in MPCSettings.SOLVERS:
-            raise ParameterError(f"solver {params['solver']!r}: one of {', '.join(MPCSettings.SOLVERS)}")
-        settings = MPCSettings.ipopt() if params["solver"] == "ipopt" else MPCSettings()
+        # MPCSettings refuses an unknown solver
+        settings = MPCSettings.ipopt() if params["solver"] == "ipopt" else MPCSettings(solver=params["solver"])
         tf = params["fault_time"]
         model = load("QballX4", bare=True)
         target = (params["north"], params["east"], params["height"])
