@@ -372,7 +372,7 @@ class AfcsEnv(gym.Env, metaclass=ABCMeta):
 
     def _result(self, run):
         """The episode's time histories so far, from its `run`."""
-        return run.sim._result(run._rows, run._rec, run.reason or "running", run.t, run._applied)
+        return run.result()
 
     def _observe(self):
         raw = self._read()

@@ -321,9 +321,6 @@ class CH47SlungLoadEnv(AfcsEnv):
         run = _CoupledRun(pair, self._events)
         return run, pair.heli._divisor(self.control_hz, "control rate"), self._reader(pair)
 
-    def _result(self, run):
-        return run.result()
-
     def _reader(self, pair):
         """The observations' SI values at the instant the pair rests at, in :attr:`observations`' order."""
         heli = pair.heli.reader(list(_HELI))

@@ -926,4 +926,9 @@ class Run:
             self.advance(0, final=True)
         if self._progress is not None and self._duration:
             self._progress(min(self._k * self.sim.dt, self._duration), self._duration)
-        return self.sim._result(self._rows, self._rec, self.reason or "completed", self.t, self._applied)
+        return self.result("completed")
+
+    def result(self, going="running"):
+        """The :class:`SimResult` of the samples so far (the run goes on); its reason the stop's, or
+        `going` while none stopped it."""
+        return self.sim._result(self._rows, self._rec, self.reason or going, self.t, self._applied)
