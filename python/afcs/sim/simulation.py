@@ -160,19 +160,27 @@ def _inside(term, lo, hi, ns):
     return f"{_constant(lo, ns)} < {term} < {_constant(hi, ns)}"
 
 
+def _envelopes(conds, envelope):
+    """``(bounds, with_, without)``: the intersection of the conditions' envelopes (``envelope(cond)``:
+    signal -> open interval, or None), per signal, and the conditions that have one and that have none."""
+    bounds, with_, without = {}, [], []
+    for cond in conds:
+        env = envelope(cond)
+        if not env:
+            without.append(cond)
+            continue
+        with_.append(cond)
+        for name, (lo, hi) in env.items():
+            a, b = bounds.get(name, (-math.inf, math.inf))
+            bounds[name] = (max(a, lo), min(b, hi))
+    return bounds, with_, without
+
+
 def _compiled_quiet(conds, index):
     """``(quiet, always)``: ``quiet(row)`` is true while every recorded signal of the conditions with a
     sample envelope lies inside it (none of them can fire on that row); `always` lists the conditions
     without one, which are checked on every row."""
-    bounds, always = {}, []
-    for cond in conds:
-        env = cond.sample_envelope()
-        if not env:
-            always.append(cond)
-            continue
-        for name, (lo, hi) in env.items():
-            a, b = bounds.get(name, (-math.inf, math.inf))
-            bounds[name] = (max(a, lo), min(b, hi))
+    bounds, _, always = _envelopes(conds, lambda c: c.sample_envelope())
     ns = {}
     tests = [_inside(f"row[{index[n]}]", lo, hi, ns) for n, (lo, hi) in bounds.items()]
     return eval("lambda row: " + (" and ".join(tests) or "True"), ns), always  # noqa: S307 (our own source)
@@ -686,15 +694,7 @@ class Simulation:
     def _watch(self, conds):
         """The signals watched at every step: (getter, scale, offset, low, high), one per signal
         (the intersection of the conditions' envelopes), and the conditions they belong to."""
-        bounds, watched = {}, []
-        for cond in conds:
-            env = cond.envelope()
-            if not env:
-                continue
-            watched.append(cond)
-            for name, (lo, hi) in env.items():
-                a, b = bounds.get(name, (-math.inf, math.inf))
-                bounds[name] = (max(a, lo), min(b, hi))
+        bounds, watched, _ = _envelopes(conds, lambda c: c.envelope())
         watch = []
         for name, (lo, hi) in bounds.items():
             b = self._bind(name)
