@@ -66,14 +66,24 @@ def declared_value(fname, name, root=None):
     120.0
     """
     path = (jsbsim_root() if root is None else root) / "systems" / fname
+    for prop, el in _declared(path, name):
+        if prop == name:
+            try:
+                return float(el.get("value", "0"))
+            except ValueError:
+                raise ModelLoadError(f"{name} = {el.get('value')!r} is not a number", path) from None
+    raise ModelLoadError(f"{name} is not declared", path)
+
+
+def _declared(path, what):
+    """``(name, element)`` of each property a systems file declares: the system's own children, not the
+    properties read inside its functions. A file that does not parse is a ModelLoadError about `what`."""
     try:
         tree = ET.parse(path)
     except (OSError, ET.ParseError) as exc:
-        raise ModelLoadError(f"cannot read {name} ({exc})", path) from None
+        raise ModelLoadError(f"cannot read {what} ({exc})", path) from None
     for el in tree.getroot().findall("property"):
-        if (el.text or "").strip() == name:
-            return float(el.get("value", "0"))
-    raise ModelLoadError(f"{name} is not declared", path)
+        yield (el.text or "").strip(), el
 
 
 def failure_channels(vehicle, root=None):
@@ -102,13 +112,7 @@ def failure_channels(vehicle, root=None):
     out = {}
     for fname in vehicle.failure_systems:
         path = root / "systems" / fname
-        try:
-            tree = ET.parse(path)
-        except (OSError, ET.ParseError) as exc:
-            raise ModelLoadError(f"cannot read failure channels ({exc})", path) from None
-        # declarations only: the system's own children, not properties read inside its functions
-        for el in tree.getroot().findall("property"):
-            name = (el.text or "").strip()
+        for name, el in _declared(path, "failure channels"):
             if not name.startswith("failures/"):
                 continue
             try:
