@@ -16,9 +16,21 @@ from __future__ import annotations
 
 import numba
 
-__all__ = ["jit"]
+__all__ = ["jit", "maximum", "minimum"]
 
 
 def jit(fn):
     """Compile `fn` in numba's nopython mode, cached on disk; the compiled function keeps its docstring."""
     return numba.njit(cache=True, nogil=True)(fn)
+
+
+@jit
+def maximum(a, b):
+    """``numpy.maximum`` of two floats, compiled (a NaN propagates: a failed effector's NaN is kept)."""
+    return a if (a > b or a != a) else b
+
+
+@jit
+def minimum(a, b):
+    """``numpy.minimum`` of two floats, compiled (a NaN propagates)."""
+    return a if (a < b or a != a) else b

@@ -22,19 +22,7 @@ from __future__ import annotations
 
 import math
 
-from ..jit import jit
-
-
-@jit
-def _maximum(a, b):
-    """``numpy.maximum`` of two floats (NaN propagates)."""
-    return a if (a > b or a != a) else b
-
-
-@jit
-def _minimum(a, b):
-    """``numpy.minimum`` of two floats (NaN propagates)."""
-    return a if (a < b or a != a) else b
+from ..jit import jit, maximum as _maximum, minimum as _minimum
 
 
 @jit

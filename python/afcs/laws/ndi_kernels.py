@@ -10,7 +10,7 @@ the scenarios).
 
 from __future__ import annotations
 
-from ..jit import jit
+from ..jit import jit, maximum, minimum
 
 
 @jit
@@ -64,9 +64,7 @@ def effector_bounds(lower, upper, rate, power, pos, is_eng, engine_out, limit_id
             avail[i] = not engine_out[i]
         else:
             p = power[i]
-            p = p if (p > 0.0 or p != p) else 0.0
+            p = maximum(p, 0.0)
             step = rate[i] * p * window
-        a, b = lo[i], pos[i] - step
-        lo[i] = a if (a > b or a != a) else b
-        a, b = hi[i], pos[i] + step
-        hi[i] = a if (a < b or a != a) else b
+        lo[i] = maximum(lo[i], pos[i] - step)
+        hi[i] = minimum(hi[i], pos[i] + step)
