@@ -45,3 +45,25 @@ def lazy_exports(package, exports):
         return sorted(set(exports) | set(vars(importlib.import_module(package))))
 
     return __getattr__, __dir__
+
+
+def module_on_first_use(name, package):
+    """A function returning module `name` (relative to `package`), imported at its first call.
+
+    For the compiled kernels a law steps with: importing them loads numba, which listing the scenarios
+    does not need (``afcs list`` starts at once).
+
+    Examples
+    --------
+    >>> kernels = module_on_first_use(".kernels", "afcs.laws")
+    >>> kernels().__name__
+    'afcs.laws.kernels'
+    """
+    cache = []
+
+    def get():
+        if not cache:
+            cache.append(importlib.import_module(name, package))
+        return cache[0]
+
+    return get

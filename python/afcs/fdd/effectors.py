@@ -22,20 +22,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import ParameterError
+from ..lazy import module_on_first_use
 from ..validation import check_numbers
 
 
-_KERNELS = None
-
-
-def _kernels():
-    """The compiled monitor step (:mod:`afcs.fdd.kernels`), imported on first use."""
-    global _KERNELS
-    if _KERNELS is None:
-        from . import kernels
-
-        _KERNELS = kernels
-    return _KERNELS
+#: The compiled arithmetic (afcs.fdd.kernels), imported at the first step: numba is
+#: not needed to list the scenarios.
+_kernels = module_on_first_use(".kernels", __package__)
 
 
 @dataclass(frozen=True)

@@ -40,6 +40,7 @@ from scipy.linalg.lapack import dpotrs as _dpotrs
 
 from ..earth import normal_gravity
 from ..errors import ParameterError
+from ..lazy import module_on_first_use
 from ..validation import check_numbers
 
 #: State names, in order.
@@ -50,18 +51,9 @@ MEASUREMENTS = ("vt", "alpha", "beta", "phi", "theta", "psi", "vn", "ve", "vd")
 INPUTS = ("fx_cg", "fy_cg", "fz_cg", "p", "q", "r")
 
 
-_KERNELS = None
-
-
-def _kernels():
-    """The compiled arithmetic (:mod:`afcs.fdd.kernels`), imported on first use (numba is not
-    needed to list the scenarios)."""
-    global _KERNELS
-    if _KERNELS is None:
-        from . import kernels
-
-        _KERNELS = kernels
-    return _KERNELS
+#: The compiled arithmetic (afcs.fdd.kernels), imported at the first step: numba is
+#: not needed to list the scenarios.
+_kernels = module_on_first_use(".kernels", __package__)
 
 
 def _derivative(x, imu, g, jacobian=True):

@@ -51,6 +51,7 @@ from ..fdd.aero_id import AeroIdentificationSettings, AeroModelIdentification, A
 from ..fdd.effectors import EffectorMonitor, MonitorSettings
 from ..fdd.filters import SecondOrderBank
 from ..fdd.reconstruction import FlightPathReconstruction, ReconstructionSettings
+from ..lazy import module_on_first_use
 from ..units import G0
 from ..validation import check_numbers
 from .allocation import Allocator
@@ -58,18 +59,9 @@ from .base import Law
 from .transport import ApproachGuidance, AutopilotSettings
 
 
-_KERNELS = None
-
-
-def _kernels():
-    """The compiled arithmetic (:mod:`afcs.laws.ndi_kernels`), imported on first use: numba is not
-    needed to list the scenarios."""
-    global _KERNELS
-    if _KERNELS is None:
-        from . import ndi_kernels
-
-        _KERNELS = ndi_kernels
-    return _KERNELS
+#: The compiled arithmetic (afcs.laws.ndi_kernels), imported at the first step: numba is
+#: not needed to list the scenarios.
+_kernels = module_on_first_use(".ndi_kernels", __package__)
 
 
 def _clip(x, lo, hi):
