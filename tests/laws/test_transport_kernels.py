@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from afcs.earth import radii_of_curvature
-from afcs.laws.transport import PHASES, ApproachPath, ApproachPlan, Autopilot, AutopilotSettings, YawDamper
+from afcs.laws.transport import (PHASES, ApproachPath, ApproachPlan, Autopilot, AutopilotSettings, YawDamper,
+                                 stabiliser_limits)
 from afcs.units import G0
 
 PATH = ApproachPath(math.radians(52.3), math.radians(4.76), math.radians(267.0), threshold_height=2.0)
@@ -140,9 +141,9 @@ class _Autopilot:
             hit.add("column clamp")
         elev = _clip(elev, -1.0, 1.0)
         stab = self.stab + s.k_trim * elev * dt
-        hit.update({"stabiliser clamp low"} if stab < math.radians(-12.0) else
-                   {"stabiliser clamp high"} if stab > math.radians(3.0) else ())
-        self.stab = _clip(stab, math.radians(-12.0), math.radians(3.0))
+        lo, hi = stabiliser_limits()
+        hit.update({"stabiliser clamp low"} if stab < lo else {"stabiliser clamp high"} if stab > hi else ())
+        self.stab = _clip(stab, lo, hi)
         wheel = s.k_phi * (g["phi_cmd"] - m["phi"]) - s.k_p * m["p"]
         if abs(wheel) > 1.0:
             hit.add("wheel clamp")
@@ -197,7 +198,7 @@ def _force_phase(law, ref, phase):
 def _force_state(law, ref, rng):
     """Give both laws the same random integrators (m, m/s s) and a stabiliser near one of its limits (rad)."""
     i_hdot, i_speed = rng.uniform(-300.0, 300.0, 2)
-    stab = float(rng.choice([math.radians(-12.0), math.radians(3.0)]) + rng.uniform(-0.004, 0.004))
+    stab = float(rng.choice(stabiliser_limits()) + rng.uniform(-0.004, 0.004))
     law._state[:3] = ref.i_hdot, ref.i_speed, ref.stab = float(i_hdot), float(i_speed), stab
 
 
@@ -324,3 +325,14 @@ def test_the_vector_step_flies_the_recover_run_the_dict_step_flies(monkeypatch):
     assert vec["elevator_cmd"].abs().max() > 0.0 and vec["yaw_damper_cmd"].abs().max() > 0.0
     assert vec.equals(dic)
     assert vec_metrics == dic_metrics
+
+
+def test_the_stabiliser_limits_are_the_model_s():
+    """The autopilot's and the pilot model's stabiliser travel is what the model declares (read from its
+    XML, not typed again): -12 and +3 deg."""
+    from afcs.sim.failures import declared_value
+
+    lo, hi = stabiliser_limits()
+    assert (lo, hi) == (declared_value("B747RECOVER-controls.xml", "fcs/b747/stabilizer-min-rad"),
+                        declared_value("B747RECOVER-controls.xml", "fcs/b747/stabilizer-max-rad"))
+    assert math.degrees(lo) == pytest.approx(-12.0, abs=1e-5) and math.degrees(hi) == pytest.approx(3.0, abs=1e-5)

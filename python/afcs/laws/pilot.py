@@ -71,6 +71,7 @@ from ..errors import ParameterError
 from ..validation import check_numbers
 from .base import Law
 from .ndi import PILOT_SIGNALS
+from .transport import stabiliser_limits
 from .transport import ApproachGuidance, AutopilotSettings, _clip
 
 
@@ -567,7 +568,7 @@ class CrossoverPilot(Law):
         theta_dot = m["q"] * math.cos(phi) - m["r"] * math.sin(phi)
         column = L["pitch"].step(theta_cmd - theta, -theta_dot)
         # the pilot trims the column force out with the stabiliser trim switch
-        self.stab = _clip(self.stab + self.s.k_trim * column * dt, math.radians(-12.0), math.radians(3.0))
+        self.stab = _clip(self.stab + self.s.k_trim * column * dt, *stabiliser_limits())
         # rudder trim until the wheel is centred: a positive pedal (nose left) sideslips the aircraft
         # from the right, and the dihedral effect rolls it left, which the wheel holds to the right
         self.pedal = _clip(self.pedal - self.s.k_rudder_trim * roll * dt, -1.0, 1.0)

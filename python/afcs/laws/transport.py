@@ -17,6 +17,7 @@ Sign conventions are the model's: elevator and aileron commands -1..1
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from functools import cached_property
@@ -28,6 +29,15 @@ from .base import Law, vector_step_of
 
 #: Phase codes the autopilot logs (``phase``), in flight order.
 PHASES = ("normal", "recovery", "straight-and-level", "turn", "localiser", "glideslope", "final")
+
+
+@functools.cache
+def stabiliser_limits():
+    """The B747RECOVER's stabiliser travel, rad (low, high): the model's own limits,
+    ``fcs/b747/stabilizer-min-rad`` and ``-max-rad`` of systems/B747RECOVER-controls.xml, read once."""
+    from ..sim.failures import declared_value
+
+    return tuple(declared_value("B747RECOVER-controls.xml", f"fcs/b747/stabilizer-{end}-rad") for end in ("min", "max"))
 
 
 def _clip(x, lo, hi):
@@ -433,7 +443,7 @@ class Autopilot(Law):
         state = {"i_hdot": 0.0, "i_speed": 0.0, "stabilizer": self.trim["stabilizer"], "theta0": m["theta"]}
         self._state = np.array([state[n] for n in k.AUTOPILOT_STATE], dtype=float)
         par = {"dt": 1.0 / s.rate_hz, "theta_lo": s.theta_limits[0], "theta_hi": s.theta_limits[1],
-               "stab_lo": math.radians(-12.0), "stab_hi": math.radians(3.0), "throttle0": self.trim["throttle"],
+               "stab_lo": stabiliser_limits()[0], "stab_hi": stabiliser_limits()[1], "throttle0": self.trim["throttle"],
                **{n: getattr(s, n) for n in ("k_theta", "k_q", "k_trim", "k_hdot", "k_hi", "k_phi", "k_p", "k_v",
                                              "k_vi")}}
         self._par = np.array([par[n] for n in k.AUTOPILOT_PARAMS], dtype=float)
