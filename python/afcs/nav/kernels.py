@@ -476,19 +476,24 @@ def transition(x, acc, hold, taus):
         F[5, :] = 0.0
     FT = F
     FT *= T
-    # Phi = I + F T + (F T)^2 / 2, the square on F's structure: its sensor-error rows (9-14) are diagonal
-    phi = np.empty((15, 15))
+    # Phi = I + F T + (F T)^2 / 2, the square on F's structure: its sensor-error rows (9-14) are diagonal,
+    # and most of its other entries are zero. The products run along rows (row i of the square gathers
+    # rows k of F T), an order the compiler can vectorise
+    phi = np.zeros((15, 15))
+    for i in range(9):
+        for k in range(9):
+            a = FT[i, k]
+            if a != 0.0:
+                for j in range(15):
+                    phi[i, j] += a * FT[k, j]
+        for j in range(9, 15):
+            phi[i, j] += FT[i, j] * FT[j, j]
+    for i in range(9, 15):
+        phi[i, i] = FT[i, i] * FT[i, i]
     for i in range(15):
         for j in range(15):
-            a = 0.0
-            if i < 9:
-                for k in range(9):
-                    a += FT[i, k] * FT[k, j]
-                if j >= 9:
-                    a += FT[i, j] * FT[j, j]
-            elif i == j:
-                a = FT[i, i] * FT[i, i]
-            phi[i, j] = (1.0 if i == j else 0.0) + FT[i, j] + 0.5 * a
+            phi[i, j] = 0.5 * phi[i, j] + FT[i, j]
+        phi[i, i] += 1.0
     return phi
 
 
@@ -496,32 +501,42 @@ def transition(x, acc, hold, taus):
 def propagated(P, phi, qd):
     """``P = Phi P Phi^T + (Phi Qd Phi^T + Qd) / 2`` for ``Qd = diag(qd)``, in place, on the 15-state
     error model's structure: the sensor-error rows of Phi (9-14) are diagonal (the errors' own
-    Gauss-Markov decay; F has nothing else there), which halves the products, and P stays symmetric."""
-    M = np.empty((15, 15))                  # Phi P
-    for i in range(9):
-        for j in range(15):
-            a = 0.0
-            for k in range(15):
-                a += phi[i, k] * P[k, j]
-            M[i, j] = a
-    for i in range(9, 15):
-        for j in range(15):
-            M[i, j] = phi[i, i] * P[i, j]
+    Gauss-Markov decay; F has nothing else there), which halves the products, and P stays symmetric.
+
+    The trapezoid's ``Phi Qd Phi^T / 2`` is folded into the product, ``Phi (P + Qd / 2) Phi^T + Qd / 2``,
+    and the products run along rows (an order the compiler can vectorise)."""
     for i in range(15):
+        P[i, i] += 0.5 * qd[i]
+    M = np.zeros((9, 15))                   # rows 0-8 of Phi (P + Qd / 2)
+    for i in range(9):
+        for k in range(15):
+            a = phi[i, k]
+            if a != 0.0:
+                for j in range(15):
+                    M[i, j] += a * P[k, j]
+    pt = np.empty((15, 9))                  # rows 0-8 of Phi, transposed
+    for k in range(15):
+        for j in range(9):
+            pt[k, j] = phi[j, k]
+    top = np.zeros((9, 9))                  # M Phi[0:9]^T
+    for i in range(9):
+        for k in range(15):
+            a = M[i, k]
+            for j in range(9):
+                top[i, j] += a * pt[k, j]
+    for i in range(9, 15):
         for j in range(i, 15):
-            if j < 9:
-                a = 0.0
-                b = 0.0
-                for k in range(15):
-                    a += M[i, k] * phi[j, k]
-                    b += phi[i, k] * qd[k] * phi[j, k]
-            else:
-                a = M[i, j] * phi[j, j]
-                b = phi[i, j] * qd[j] * phi[j, j]
-            if i == j:
-                b += qd[i]
-            P[i, j] = a + 0.5 * b
+            P[i, j] = phi[i, i] * P[i, j] * phi[j, j]
             P[j, i] = P[i, j]
+    for i in range(9):
+        for j in range(9, 15):
+            P[i, j] = M[i, j] * phi[j, j]
+            P[j, i] = P[i, j]
+        for j in range(i, 9):
+            P[i, j] = top[i, j]
+            P[j, i] = top[i, j]
+    for i in range(15):
+        P[i, i] += 0.5 * qd[i]
 
 
 @jit
