@@ -215,3 +215,17 @@ def test_a_channel_off_until_engaged_is_left_out_and_its_switch_is_no_parameter(
     assert "ap/qballx4/engage" not in full.params
     with pytest.raises(UnknownNameError):
         load("QballX4", inputs=("ap/qballx4/engage",))
+
+
+def test_linearize_stays_the_function_whichever_import_comes_first():
+    """``afcs.model.linearize`` is the function even after its module was imported by its own name
+    first (a module called linearize bound its name on the package then, and a later ``from afcs.model
+    import linearize`` got the module: a scenario failed depending on what ran before it)."""
+    import subprocess
+    import sys
+
+    code = ("from afcs.model.linear import linearize as direct\n"
+            "from afcs.model import linearize\n"
+            "assert callable(linearize) and linearize is direct, linearize\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr

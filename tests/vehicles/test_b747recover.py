@@ -9,7 +9,7 @@ from scipy.optimize import brentq
 
 from afcs.model import TrimError, load, trim
 from afcs.model.check import jsbsim_at
-from afcs.model.linearize import linearize, modes
+from afcs.model.linear import linearize, modes
 from afcs.model.performance import height_of, pressure_altitude
 from afcs.model.trim import Condition, true_airspeed
 from afcs.scenarios import recover

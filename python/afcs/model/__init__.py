@@ -20,8 +20,9 @@ def __getattr__(name):
     if name in _LAZY:
         import importlib
 
-        mod = importlib.import_module(f"{__name__}.linearize")
-        # importing the submodule binds its name here: the function, not the module, is the API
+        mod = importlib.import_module(f"{__name__}.linear")
+        # the module is called linear: a submodule called linearize would bind its name here on an import of
+        # it, and the function would be lost behind the module
         globals().update({n: getattr(mod, n) for n in _LAZY})
         return globals()[name]
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -404,7 +404,7 @@ def lateral_attainability(model, params, kcas=210.0, altitude=914.4, beta=math.r
 
     from ..model import load as load_model
     from ..model import trim as trim_model
-    from ..model.linearize import linearize
+    from ..model.linear import linearize
     from ..model.trim import Condition, true_airspeed
 
     inputs = ("fcs/stabilizer-cmd-deg", "fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm") + \
