@@ -18,6 +18,7 @@ import pandas as pd
 
 from ..assess.criteria import ADS33_FAILURE_TRANSIENTS
 from ..errors import ParameterError
+from ..scenarios.ch47 import AFTER
 from ..units import KT
 from ..validation import check_real
 from .core import AfcsEnv, Channel, FailureMode
@@ -32,8 +33,8 @@ LEVEL1 = {"attitude": ADS33_FAILURE_TRANSIENTS[0][0], "accel": ADS33_FAILURE_TRA
 #: 8 both; beyond Level 3 a transient is no worse for the standard): 64 a second squared.
 TERM_CAP = {"attitude": ADS33_FAILURE_TRANSIENTS[2][0] / LEVEL1["attitude"],
             "accel": ADS33_FAILURE_TRANSIENTS[2][1] / LEVEL1["accel"]}
-#: The scenario's time after the failure (afcs.scenarios.ch47.AFTER, 5 s): the latest failure leaves it.
-AFTER_FAILURE_S = 5.0
+#: The scenario's time after the failure (5 s): the latest failure leaves it.
+AFTER_FAILURE_S = AFTER
 #: Integration rate of both bodies, Hz: the scenario's default (a multiple of the pilot's 100 Hz).
 RATE_HZ = 400.0
 #: Largest speed of the start, kt: ADS-33E-PRF's hover and low-speed range (below 45 kt), where
@@ -268,30 +269,16 @@ class CH47SlungLoadEnv(AfcsEnv):
 
     # -- the episode's pair ---------------------------------------------------
     def _build(self):
-        from ..laws.helicopter import PIDPilot
-        from ..model import load, trim
-        from ..model.slings import SlungLoad, suspension
-        from ..model.trim import Condition
-        from ..sim.coupled import CoupledSimulation
-        from ..sim.simulation import Simulation
+        from ..model.slings import suspension
+        from ..scenarios.ch47 import slung_pair, slung_trim, trim_pilot
 
         slings = suspension(self.suspension)
         speed = self.speed_kt * KT
         if self._trim is None:           # the trim is the environment's, not an episode's
-            cond = (Condition(hover=True, altitude=self.altitude_m) if speed < 0.5
-                    else Condition(airspeed=speed, altitude=self.altitude_m))
-            self._trim = trim(load("CH47"), cond, coupling=SlungLoad(slings, load("Container", inputs=()),
-                                                                     {"inertia/container-kg": self.load_kg}))
+            self._trim = slung_trim(slings, speed, self.altitude_m, self.load_kg)
         tr = self._trim
-        dt = 1.0 / RATE_HZ
-        pair = CoupledSimulation(Simulation("CH47", dt=dt), Simulation("Container", dt=dt), slings)
-        pair.start_at(tr)
-        u = tr.inputs
-        self._pilot = PIDPilot({"collective": u["fcs/ch47/collective-cm"],
-                                "longitudinal": u["fcs/ch47/longitudinal-cm"],
-                                "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
-                                "theta": tr.state["theta"], "speed": speed, "heading": tr.state["psi"],
-                                "height": tr.state["h"]})
+        pair = slung_pair(tr, slings, RATE_HZ)
+        self._pilot = trim_pilot(tr, speed)
         self._events, self._fired = [], False
         self._psi0 = tr.state["psi"]
         return pair, [self._pilot]

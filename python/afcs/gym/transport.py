@@ -4,22 +4,33 @@ from __future__ import annotations
 
 import math
 
+from ..assess.recover import RECOVER_CRITERIA
+from ..scenarios.recover import FAILURES
 from ..sim.conditions import AttitudeLimit, LoadLimit
-from ..units import KT
 from ..validation import check_real
 from .core import AfcsEnv, Channel, FailureMode
 
 DEG = math.pi / 180.0
 
+
+def _threshold(metric):
+    """The threshold of the RECOVER criterion on `metric`."""
+    return next(c.threshold for phase in RECOVER_CRITERIA.values() for c in phase if c.metric == metric)
+
+
 #: Tolerances that normalise the reward terms: the RECOVER criteria of the recovery and
 #: straight-and-level phases (afcs.assess.recover.RECOVER_CRITERIA): bank 10 deg, height
 #: 60 m (200 ft), speed 10 kt, body rates 2 deg/s.
-TOLERANCES = {"bank": 10 * DEG, "height": 60.0, "speed": 10 * KT, "rates": 2 * DEG}
+TOLERANCES = {"bank": _threshold("straight-and-level.max_bank"),
+              "height": _threshold("straight-and-level.end_height_error"),
+              "speed": _threshold("straight-and-level.end_speed_error"), "rates": _threshold("recovery.end_rate")}
 #: A normalised term counts at most this much (squared: 9 a second).
 TERM_CAP = 3.0
 
-_ELEVATORS = tuple(f"failures/elevator-{s}/stuck" for s in ("left-inboard", "left-outboard", "right-inboard",
-                                                            "right-outboard"))
+
+def _channels(failure):
+    """The failure channels of a RECOVER scenario's failure (:data:`afcs.scenarios.recover.FAILURES`)."""
+    return tuple(FAILURES[failure][0])
 
 
 class B747RecoverEnv(AfcsEnv):
@@ -79,17 +90,15 @@ class B747RecoverEnv(AfcsEnv):
                     (-1.0, 1.0), "a rudder runs to its limit, either way", values=(-1.0, 1.0)),
         FailureMode("stabiliser-runaway", (("failures/stabilizer/runaway",),), (-1.0, 1.0),
                     "the stabiliser runs at its trim rate to a limit, either way", values=(-1.0, 1.0)),
-        FailureMode("elevator-jam", (_ELEVATORS,), (1.0, 1.0), "all four elevator segments jam", values=(1.0,)),
-        FailureMode("aileron-stuck", (("failures/aileron-left-inboard/stuck", "failures/aileron-left-outboard/stuck"),),
-                    (1.0, 1.0), "left inboard and outboard ailerons stuck", values=(1.0,)),
+        FailureMode("elevator-jam", (_channels("elevator-jam"),), (1.0, 1.0), "all four elevator segments jam",
+                    values=(1.0,)),
+        FailureMode("aileron-stuck", (_channels("aileron-stuck"),), (1.0, 1.0),
+                    "left inboard and outboard ailerons stuck", values=(1.0,)),
         FailureMode("vertical-tail-loss", (("failures/vertical-tail/lost",),), (0.2, 1.0),
                     "a fraction of the fin and rudders lost"),
         FailureMode("engine-separation", tuple((f"failures/engine[{n}]/separated",) for n in range(1, 5)),
                     (1.0, 1.0), "one engine and its pylon leave", values=(1.0,)),
-        FailureMode("flight1862", (("failures/engine[3]/separated", "failures/engine[4]/separated",
-                                    "failures/hydraulics[3]/lost", "failures/hydraulics[4]/lost",
-                                    "failures/wing-right/leading-edge-damage"),),
-                    (1.0, 1.0), "Flight 1862: engines 3 and 4, hydraulics 3 and 4, right-wing damage", values=(1.0,)),
+        FailureMode("flight1862", (_channels("flight1862"),), (1.0, 1.0), "Flight 1862: engines 3 and 4, hydraulics 3 and 4, right-wing damage", values=(1.0,)),
     )
     vehicle = "B747RECOVER"
     failure_time = (5.0, 15.0)
@@ -111,10 +120,12 @@ class B747RecoverEnv(AfcsEnv):
         self._trim = None
 
     def _build(self):
-        from ..laws.transport import ApproachPlan, Autopilot, YawDamper
+        from ..laws.transport import Autopilot, YawDamper
         from ..model import load
-        from ..scenarios.recover import START_FLAPS, START_HEIGHT, approach_path, start_trim
+        from ..scenarios.recover import profile_plan, start_commands, start_trim
+        from ..sim.conditions import GroundImpact, NotANumber
         from ..sim.simulation import Simulation
+        from ..vehicles import get_vehicle
 
         if self._trim is None:           # the trim is the environment's, not an episode's
             self._trim = start_trim(load("B747RECOVER"), self.weight_t, self.cruise_kias)
@@ -122,25 +133,16 @@ class B747RecoverEnv(AfcsEnv):
         sim = Simulation("B747RECOVER", dt=1.0 / 120.0)
         sim.set_trim(tr)
         sim.clear_conditions()
-        from ..sim.conditions import GroundImpact, NotANumber
-
-        from ..vehicles import get_vehicle
-
         v = get_vehicle("B747RECOVER")
         for cond in (NotANumber(), GroundImpact(min_height=v.resting_height - v.impact_margin,
                                                touch_height=v.resting_height + 0.02),
                      AttitudeLimit(max_roll=60 * DEG, max_pitch=45 * DEG), LoadLimit(min_nz=-0.5, max_nz=2.5)):
             sim.add_condition(cond)
-        u = tr.inputs
-        start = {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
-                 "thrust": u["fcs/throttle-cmd-norm[1]"], "flaps": START_FLAPS, "gear": 0.0}
         # the normal phase for the whole episode: heading held where it starts, altitude, cruise speed
-        plan = ApproachPlan(path=approach_path(), altitude=START_HEIGHT, heading=math.pi,
-                            cruise_speed=self.cruise_kias * KT, approach_speed=self.cruise_kias * KT,
-                            recovery_end=math.inf)
+        plan = profile_plan(self.cruise_kias, self.cruise_kias, math.inf)
         sim.initialize()
         self._hold = {"h": sim.get("h"), "vcas": sim.get("vcas")}
-        return sim, [YawDamper(), Autopilot(plan, start)]
+        return sim, [YawDamper(), Autopilot(plan, start_commands(tr))]
 
     def _reward(self, values, action):
         tol, cap = TOLERANCES, TERM_CAP

@@ -107,6 +107,40 @@ def moving_average(t, x, width):
     return (integral(hi) - integral(lo)) / np.maximum(hi - lo, 1e-12)
 
 
+
+def slung_trim(slings, speed, altitude, load_kg):
+    """The coupled trim of the CH-47 with the container hanging from `slings`
+    (:func:`afcs.model.slings.suspension`): a hover below 0.5 m/s, else level flight at `speed`
+    (m/s), at `altitude` (m), the container's mass `load_kg` (kg)."""
+    from ..model import load, trim
+    from ..model.slings import SlungLoad
+    from ..model.trim import Condition
+
+    cond = Condition(hover=True, altitude=altitude) if speed < 0.5 else Condition(airspeed=speed, altitude=altitude)
+    return trim(load("CH47"), cond, coupling=SlungLoad(slings, load("Container", inputs=()),
+                                                      {"inertia/container-kg": load_kg}))
+
+
+def slung_pair(tr, slings, rate_hz):
+    """The two bodies of :func:`slung_trim`'s trim `tr` as one :class:`afcs.sim.coupled.CoupledSimulation`
+    at `rate_hz` (Hz), started at the trim."""
+    from ..sim.coupled import CoupledSimulation
+    from ..sim.simulation import Simulation
+
+    dt = 1.0 / rate_hz
+    pair = CoupledSimulation(Simulation("CH47", dt=dt), Simulation("Container", dt=dt), slings)
+    pair.start_at(tr)
+    return pair
+
+
+def trim_pilot(tr, speed):
+    """The chapter's PID pilot holding the trim `tr`: its sticks, attitude, heading and height, at
+    `speed` (m/s)."""
+    u = tr.inputs
+    return PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
+                     "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
+                     "theta": tr.state["theta"], "speed": speed, "heading": tr.state["psi"], "height": tr.state["h"]})
+
 class CableFailureScenario(Scenario):
     """Front-hook failure of the CH-47 with an underslung container (ch. 6 section 4)."""
 
@@ -130,11 +164,7 @@ class CableFailureScenario(Scenario):
     )
 
     def simulate(self, params, progress=None):
-        from ..model import load, trim
-        from ..model.slings import SlungLoad, suspension
-        from ..model.trim import Condition
-        from ..sim.coupled import CoupledSimulation
-        from ..sim.simulation import Simulation
+        from ..model.slings import suspension
 
         if params["control"] not in ("pid", "afcs"):
             raise ParameterError(f"control {params['control']!r}: pid or afcs")
@@ -143,20 +173,12 @@ class CableFailureScenario(Scenario):
         navigator = self._navigator(params)
         slings = suspension(params["suspension"], params["rigging"])
         speed = params["speed_kt"] * KT
-        h = params["altitude_m"]
-        cond = Condition(hover=True, altitude=h) if speed < 0.5 else Condition(airspeed=speed, altitude=h)
-        tr = trim(load("CH47"), cond, coupling=SlungLoad(slings, load("Container", inputs=()),
-                                                        {"inertia/container-kg": params["load_kg"]}))
+        tr = slung_trim(slings, speed, params["altitude_m"], params["load_kg"])
         if abs(params["rate_hz"] / 100.0 - round(params["rate_hz"] / 100.0)) > 1e-9:
             raise ParameterError(f"rate_hz {params['rate_hz']:g}: a multiple of the pilot's 100 Hz (400, 800, 1600...)")
-        dt = 1.0 / params["rate_hz"]
-        pair = CoupledSimulation(Simulation("CH47", dt=dt), Simulation("Container", dt=dt), slings)
-        pair.start_at(tr)
+        pair = slung_pair(tr, slings, params["rate_hz"])
         u = tr.inputs
-        pilot = PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
-                          "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
-                          "theta": tr.state["theta"], "speed": speed, "heading": tr.state["psi"],
-                          "height": tr.state["h"]})
+        pilot = trim_pilot(tr, speed)
         if navigator is None:
             pair.add_law(pilot)
         else:

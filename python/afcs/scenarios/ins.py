@@ -31,23 +31,17 @@ NEES_CHECKS = {
 
 def profile_simulation(nav, duration, weight_t=300.0, events=()):
     """The Simulation of :func:`fly_profile`, trimmed, its laws and events added, not yet run."""
-    from ..laws.transport import ApproachPlan, Autopilot, YawDamper
+    from ..laws.transport import Autopilot, YawDamper
     from ..model import load
     from ..nav.onboard import Navigator
     from ..sim import Simulation
-    from ..units import KT
-    from .recover import START_FLAPS, START_HEIGHT, approach_path, start_trim
+    from .recover import profile_plan, start_commands, start_trim
 
-    model = load("B747RECOVER")
-    tr = start_trim(model, weight_t, 210.0)
-    plan = ApproachPlan(path=approach_path(), altitude=START_HEIGHT, heading=math.pi, cruise_speed=210 * KT,
-                        approach_speed=170 * KT, recovery_end=60.0)
-    u = tr.inputs
+    tr = start_trim(load("B747RECOVER"), weight_t, 210.0)
     sim = Simulation("B747RECOVER", dt=1 / 120)
     sim.set_trim(tr)
     sim.add_law(YawDamper())
-    sim.add_law(Autopilot(plan, {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
-                                 "flaps": START_FLAPS, "gear": 0.0}))
+    sim.add_law(Autopilot(profile_plan(210.0, 170.0, 60.0), start_commands(tr)))
     if nav is not None:
         sim.add_law(Navigator(nav, duration))
     for e in events:

@@ -186,6 +186,22 @@ def start_trim(model, weight_t, cruise_kias, cg_fore=0.5):
                 "inertia/payload-fore-fraction": cg_fore}))
 
 
+def start_commands(trim, flaps=START_FLAPS):
+    """The commands the profile's laws start from (SI): the trim's stabiliser and throttle (the pilot
+    model's thrust lever at the throttle's), `flaps`, the gear up."""
+    u = trim.inputs
+    return {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
+            "thrust": u["fcs/throttle-cmd-norm[1]"], "flaps": flaps, "gear": 0.0}
+
+
+def profile_plan(cruise_kias, approach_kias, recovery_end, **more):
+    """The profile's :class:`afcs.laws.transport.ApproachPlan`: from 3,000 ft heading south to runway 27,
+    at `cruise_kias` and then `approach_kias` (kt), the recovery phase ending at `recovery_end` (s);
+    `more` its other fields (``fault_time``, ``configure_at``)."""
+    return ApproachPlan(path=approach_path(), altitude=START_HEIGHT, heading=math.pi, cruise_speed=cruise_kias * KT,
+                        approach_speed=approach_kias * KT, recovery_end=recovery_end, **more)
+
+
 def approach_path():
     """The runway 27 geometry: threshold at the model's default location (Schiphol)."""
     from ..vehicles import get_vehicle
@@ -297,22 +313,17 @@ class RecoverScenario(Scenario):
             # fault-tolerant laws given to them would be silently ignored
             self.refuse_unused(params, _FTC_ONLY, "the fault-tolerant laws (-p control=andi or indi), not of "
                                                   "the baseline")
-        h0, flaps0 = START_HEIGHT, START_FLAPS
+        flaps0 = START_FLAPS
         model = load(self.vehicle)
-        path = approach_path()
         tr = start_trim(model, params["weight_t"], params["cruise_kias"], params["cg_fore"])
         fault_time = params["fault_time"] if self.failure else None
         configure = params["configure_at"] or CONFIGURE_AT.get(self.failure, "localiser")
-        plan = ApproachPlan(path=path, altitude=h0, heading=math.pi, cruise_speed=params["cruise_kias"] * KT,
-                            approach_speed=params["approach_kias"] * KT,
-                            recovery_end=params["fault_time"] + params["recovery_s"], fault_time=fault_time,
-                            configure_at=configure)
-        u = tr.inputs
+        plan = profile_plan(params["cruise_kias"], params["approach_kias"], params["fault_time"] + params["recovery_s"],
+                            fault_time=fault_time, configure_at=configure)
         sim = Simulation(self.vehicle, dt=1.0 / 120.0)
         sim.set_trim(tr)
         self._ident_context = None
-        start = {"stabilizer": u["fcs/stabilizer-cmd-deg"], "throttle": u["fcs/throttle-cmd-norm[1]"],
-                 "thrust": u["fcs/throttle-cmd-norm[1]"], "flaps": flaps0, "gear": 0.0}
+        start = start_commands(tr, flaps0)
         self.pilot = None
         if params["control"] == "baseline":
             yd = YawDamper()
@@ -338,13 +349,13 @@ class RecoverScenario(Scenario):
         if params["turbulence"] not in TURBULENCE:
             raise ParameterError(f"turbulence {params['turbulence']!r}: one of {', '.join(TURBULENCE)}")
         sim.set("atmosphere/randomseed", float(params["turbulence_seed"]))
-        sim.add_condition(_Reached(path=path, along=0.0, label="threshold"))
+        sim.add_condition(_Reached(path=plan.path, along=0.0, label="threshold"))
         # the approach's weather and the windshear, each where its distance is reached
         stages = [(params["windshear_along_m"], "windshear", self._windshear)]
         if params["wind_mps"] > 0.0 or params["turbulence"] != "none":
             stages.append((params["approach_along_m"], "approach weather", self._approach_weather))
         stages.sort(key=lambda st: -st[0])
-        reached = {label: _Reached(path=path, along=along, label=label) for along, label, _ in stages}
+        reached = {label: _Reached(path=plan.path, along=along, label=label) for along, label, _ in stages}
         for cond in reached.values():
             sim.add_condition(cond)
         parts = [sim.run(params["duration"], record_hz=10.0, progress=progress)]
@@ -354,7 +365,7 @@ class RecoverScenario(Scenario):
                 break
             sim.remove_condition(reached.pop(label))
             setter = next(fn for _, lb, fn in stages if lb == label)
-            values = setter(sim, path, params)
+            values = setter(sim, plan.path, params)
             parts[-1].events.append(Event(parts[-1].t_end, values, label=label))
             rest = params["duration"] - parts[-1].t_end
             if rest <= 1.0:
