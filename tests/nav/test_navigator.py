@@ -8,6 +8,7 @@ import pytest
 
 from afcs.errors import AfcsError, ParameterError
 from afcs.nav.imu import GRADES
+from afcs.nav.gnss import GnssReceiver
 from afcs.nav.onboard import Navigator, NavSettings
 from afcs.scenarios.ins import fly_profile
 
@@ -102,15 +103,19 @@ def test_bad_navigation_settings_are_refused():
         LooseSettings(position=0.0)
 
 
-@pytest.mark.parametrize("lever_arm, latency", [((0.0, 0.0, 0.0), 0.0), ((12.0, -1.5, 2.0), 0.0),
-                                                ((0.0, 0.0, 0.0), 0.3)])
-def test_the_compiled_step_is_the_modules_step(lever_arm, latency):
+@pytest.mark.parametrize("lever_arm, latency, block", [((0.0, 0.0, 0.0), 0.0, None), ((12.0, -1.5, 2.0), 0.0, 4),
+                                                       ((0.0, 0.0, 0.0), 0.3, None)])
+def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkeypatch):
     """The Navigator's compiled chain (afcs.nav.kernels.onboard_interval: the IMU, the filter's prediction and
     its covariance, queued from step to step and run when a step owes a log or a fix or the solution is read;
-    onboard_fix, onboard_log_packed) flies what the documented modules do step by step (Imu.sample, then
-    LooseEKF.predict and update): a weaving, climbing, accelerating truth with fixes at 1 Hz (delivered late
-    with a latency), a consumer IMU (scale, cross-axis, quantisation) at a lever arm, over 30 s; the same
-    logs at every step, and the same solution, covariance, biases and sensors wherever they are read."""
+    the fixes of a receiver without latency drawn and taken inside it, onboard_fix_drawn; onboard_fix,
+    onboard_log_packed) flies what the documented modules do step by step (Imu.sample, GnssReceiver.measure,
+    then LooseEKF.predict and update): a weaving, climbing, accelerating truth with fixes at 1 Hz (delivered
+    late with a latency), an outage and a stretch with three satellites, a consumer IMU (scale, cross-axis,
+    quantisation) at a lever arm, over 30 s, the receiver's draws in blocks of 4 fixes or its own; the same
+    logs at every step, and the same solution, covariance, biases, NIS and sensors wherever they are read."""
+    if block is not None:
+        monkeypatch.setattr(GnssReceiver, "BLOCK", block)
     def truth(k):
         t = k / 50.0
         return {"lat": 0.9 + 1e-6 * t, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0 + 3.0 * t, "vn": -100.0 + t,
@@ -118,22 +123,25 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency):
                 "psi": 3.1 + 0.1 * math.sin(0.2 * t), "sensors/imu/gyro-x-rad_sec": 0.15 * math.cos(0.5 * t),
                 "sensors/imu/gyro-y-rad_sec": 0.02 * math.sin(t), "sensors/imu/gyro-z-rad_sec": 0.02,
                 "fx_cg": 0.5 * math.sin(0.7 * t), "fy_cg": 0.2, "fz_cg": -9.8 - math.cos(0.5 * t),
-                "sensors/gnss/tracking-limit": 12.0}
+                "sensors/gnss/tracking-limit": 3.0 if 20.0 <= t < 23.0 else 12.0}
     navs = []
     for fast in (True, False):
-        nav = Navigator(NavSettings(imu="consumer", imu_hz=50.0, lever_arm=lever_arm, seed=4, latency=latency))
+        nav = Navigator(NavSettings(imu="consumer", imu_hz=50.0, lever_arm=lever_arm, seed=4, latency=latency,
+                                    outages=((11.5, 14.5),)))
         nav.reset(0.0, truth(0))
         nav._fast = fast
         navs.append(nav)
     a, b = navs
-    worst = 0.0
-    for k in range(1, 1501):
+    worst, fixes = 0.0, 0
+    for k in range(1, 1502):
         outs = [nav.step(k / 50.0, truth(k)) for nav in navs]
         assert outs[0] == pytest.approx(outs[1], rel=1e-9, abs=1e-12, nan_ok=True), k
+        fixes += (k - 1) % 5 == 0 and outs[0]["nav_fix"] == 1.0          # a log marks the fixes since the last
         if k % 37 == 0:
             # read between the steps that owe something: the queue runs first
             worst = max(worst, np.abs(a.rates - b.rates).max(), np.abs(a.specific_force - b.specific_force).max())
             assert np.abs(a.ekf.state.x - b.ekf.state.x).max() < 1e-12, k
+            assert a.ekf.nis == pytest.approx(b.ekf.nis, rel=1e-9, nan_ok=True), k
     assert a.ekf.ins.has_prev and a._fast and not b._fast
     assert worst < 1e-10
     assert np.abs(a.ekf.state.x - b.ekf.state.x).max() < 1e-12
@@ -141,8 +149,9 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency):
     assert np.abs(a.ekf.gyro_bias - b.ekf.gyro_bias).max() < 1e-13
     assert np.abs(a._sensors - b._sensors).max() < 1e-10
     assert np.array_equal(a.imu.states, b.imu.states)
-    # it flew: the fixes moved the solution and the biases
+    # it flew: the fixes moved the solution and the biases; none came in the outage or from three satellites
     assert np.abs(a.ekf.gyro_bias).max() > 1e-4
+    assert fixes == 30 - 3 - 3 - (1 if latency else 0)       # the last one delivered after the run
 
 
 @pytest.mark.parametrize("copy", ["pickle", "deepcopy"])

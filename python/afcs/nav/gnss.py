@@ -11,14 +11,12 @@ correlated-error model.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import ParameterError, UnknownNameError
 from ..validation import check_numbers
-from .frames import radii
 
 __all__ = ["GNSS_PRESETS", "GnssAccuracy", "GnssFix", "GnssReceiver", "get_gnss"]
 
@@ -110,16 +108,18 @@ class GnssReceiver:
         """Take a fix of the truth at `t` (call at the fix times); it is delivered `latency` s later.
 
         `available` False drops it (a failure: too few satellites, no signal), as an outage does."""
+        from . import kernels          # numba's: not a listing's import
+
         a = self.accuracy
-        m, n = radii(lat)
         # drawn in an outage too: the other fixes keep their noise; in blocks of fixes, the same sequence
         # as one fix at a time
         if self._k >= len(self._draws):
             self._draws, self._k = self.rng.standard_normal((self.BLOCK, 6)), 0
         e = self._draws[self._k]
         self._k += 1
-        fix = GnssFix(t, lat + a.horizontal * e[1] / (m + h), lon + a.horizontal * e[0] / ((n + h) * math.cos(lat)),
-                      h + a.vertical * e[2], np.asarray(v, dtype=float) + a.velocity * e[3:6])
+        v = np.asarray(v, dtype=float)
+        f = kernels.fix_drawn(lat, lon, h, v[0], v[1], v[2], e, a.horizontal, a.vertical, a.velocity)
+        fix = GnssFix(t, f[0], f[1], f[2], np.array(f[3:6]))
         if available and not self.in_outage(t):
             self._pending.append(fix)
 
@@ -135,11 +135,10 @@ class GnssReceiver:
 
     def noise_variances(self, lat, h):
         """The diagonal of :meth:`measurement_noise` (6 floats)."""
+        from . import kernels
+
         a = self.accuracy
-        m, n = radii(lat)
-        v = a.velocity ** 2
-        return ((a.horizontal / (m + h)) ** 2, (a.horizontal / ((n + h) * math.cos(lat))) ** 2, a.vertical ** 2,
-                v, v, v)
+        return kernels.fix_variances(lat, h, a.horizontal, a.vertical, a.velocity)
 
     def measurement_noise(self, lat, h):
         """The fix's covariance in the filter's units: (lat, lon, h) in rad, rad, m; velocity m/s."""

@@ -14,7 +14,10 @@ operation, a tuple none; the array functions wrap the same formulas.
 
 The onboard chain of :class:`afcs.nav.onboard.Navigator` runs on one
 packed state (:data:`PACKED_PARTS`, the ``PK_`` header): :func:`onboard_batch`
-runs the intervals queued since the last call, :func:`onboard_fix` a fix and
+runs the intervals queued since the last call, with the fixes of a receiver
+without latency drawn and taken inside (:func:`onboard_fix_drawn`; the
+receiver's own :meth:`~afcs.nav.gnss.GnssReceiver.measure` forms its fixes by
+the same :func:`fix_drawn`), :func:`onboard_fix` a delayed fix and
 :func:`onboard_log_packed` the diagnostics.
 
 A solution is an 11-array ``x = (lat, lon, h, ve, vn, vu, qw, qx, qy, qz, t)``
@@ -824,40 +827,51 @@ def onboard_step(mats, biases, states, ps, ndraw_g, z, lever, wf, first, x, prev
 #: The onboard chain's packed state (:func:`onboard_interval`): the header of its int64 array: the
 #: interval count, the fix and log periods (intervals; 0: no fixes), the next row of the draws' block, the
 #: gyros' draws per interval, the INS's flags ``(has_prev, coning, hold)``, the history's ring count, the
-#: history's rows, whether the interval logs by itself (1: no delayed fix can be waiting), then the offsets
-#: into the float64 array of the parts of :data:`PACKED_PARTS`.
-PK_K, PK_FIX, PK_LOG, PK_Z, PK_NDRAW, PK_FLAGS, PK_RING, PK_ROWS, PK_SELF_LOG, PK_OFFSETS = 0, 1, 2, 3, 4, 5, 8, 9, 10, 11
+#: history's rows, whether the interval logs by itself (1: no delayed fix can be waiting), the next row of
+#: the receiver's block of draws and its rows (0: the fixes are not taken inside, a receiver with a
+#: latency), then the offsets into the float64 array of the parts of :data:`PACKED_PARTS`.
+(PK_K, PK_FIX, PK_LOG, PK_Z, PK_NDRAW, PK_FLAGS, PK_RING, PK_ROWS, PK_SELF_LOG, PK_GZ, PK_GROWS,
+ PK_OFFSETS) = 0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13
 #: The packed float64 parts, in order: the IMU's (``mats``, ``biases``, ``states``, ``ps``, ``lever``),
 #: the truth's rate and force (``wf``), the INS's and filter's, the increments and compensated sensors
-#: (``inc``, ``out``), ``scal = (hold_h, cov_dt, dt, fixed, nis)`` (the last two: whether a fix came
-#: since the last log, and its NIS), the truth of the last log (``tm``, 9), the logs (``log``: the 20 of
-#: :data:`afcs.nav.onboard.NAV_LOGS`) and :class:`afcs.nav.onboard.NavStats`' ``sums``.
+#: (``inc``, ``out``), ``scal = (hold_h, cov_dt, dt, fixed, nis, sigma_h, sigma_v, sigma_vel, last_nis)``
+#: (``fixed`` and ``nis``: whether a fix came since the last log, and its NIS; then the receiver's
+#: accuracy, m, m, m/s, and the last fix's NIS), the truth of the last log (``tm``, 9), the logs
+#: (``log``: the 20 of :data:`afcs.nav.onboard.NAV_LOGS`), :class:`afcs.nav.onboard.NavStats`' ``sums``
+#: and the receiver's standard normal draws (``gz``, 6 a fix).
 PACKED_PARTS = ("mats", "biases", "states", "ps", "lever", "wf", "x", "prev", "gb", "ab", "acc", "hist", "P",
-                "taus", "qc", "inc", "out", "scal", "tm", "log", "sums")
+                "taus", "qc", "inc", "out", "scal", "tm", "log", "sums", "gz")
 _O = {name: PK_OFFSETS + i for i, name in enumerate(PACKED_PARTS)}
 (_MATS, _BIASES, _STATES, _PS, _LEVER, _WF, _X, _PREV, _GB, _AB, _ACC, _HIST, _P, _TAUS, _QC, _INC, _OUT, _SCAL,
- _TM, _LOG, _SUMS) = (_O[n] for n in PACKED_PARTS)
+ _TM, _LOG, _SUMS, _GZ) = (_O[n] for n in PACKED_PARTS)
 
 
 @jit
-def onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, w0, w1, w2, f0, f1, f2, sensors=True):
+def onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, tt, limit, w0, w1, w2, f0, f1, f2,
+                     sensors=True):
     """One step of the onboard chain on its packed state (:class:`afcs.nav.onboard.Navigator`), in place.
 
     `buf` (float64) and `ints` (int64) hold every array :func:`onboard_step` takes, laid out as the
     ``PK_`` header of `ints` says; `z` is the block of standard normal draws, one row an interval. The
     truth's rate (``w``, rad/s) and specific force (``f``, m/s^2) at this step end the interval since the
     last; the first step (the reset's instant, whose truth the reset stored) has no interval. The truth's
-    position, velocity and attitude (rad, m, m/s) are what a log compares against. Without `sensors` the
+    position, velocity and attitude (rad, m, m/s) are what a log compares against and a fix measures,
+    at the run's time `tt` (s) with `limit` satellites trackable (0 in an outage). Without `sensors` the
     compensated sensors are left (an interval of a queue before its last).
 
     Returns
     -------
     int
-        -1 when the draws' block is used up (nothing done: call again with the next block), else the
-        bits of what this step owed: 1 a log, 2 a fix, 4 the log written (:func:`onboard_log_packed`),
-        which it is when the step owes no fix and ``ints[PK_SELF_LOG]`` is set.
+        -1 when the IMU's draws' block is used up, -2 when the receiver's is and the step owes a fix
+        taken inside (nothing done: call again with the next block), else the bits of what this step
+        owed: 1 a log, 2 a fix, 4 the log written (:func:`onboard_log_packed`), 8 the fix taken
+        (:func:`onboard_fix_drawn`, when ``ints[PK_GROWS]`` is set). The log is written when
+        ``ints[PK_SELF_LOG]`` is set and the step owes no fix, or its fix was taken.
     """
     k = ints[PK_K]
+    grows = ints[PK_GROWS]
+    if grows > 0 and ints[PK_FIX] > 0 and k >= 1 and k % ints[PK_FIX] == 0 and ints[PK_GZ] >= grows:
+        return -2
     if k > 0:
         zk = ints[PK_Z]
         if zk >= z.shape[0]:
@@ -885,15 +899,55 @@ def onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, w0,
     code = 0
     if ints[PK_FIX] > 0 and k > 1 and (k - 1) % ints[PK_FIX] == 0:
         code |= 2
+    if code & 2 and grows > 0:
+        onboard_fix_drawn(buf, ints, tt, limit, lat, lon, h, vn, ve, vd)
+        code |= 8
     if (k - 1) % ints[PK_LOG] == 0:
         code |= 1
         o = ints[_TM]
         buf[o], buf[o + 1], buf[o + 2], buf[o + 3], buf[o + 4], buf[o + 5] = lat, lon, h, vn, ve, vd
         buf[o + 6], buf[o + 7], buf[o + 8] = phi, theta, psi
-        if code == 1 and ints[PK_SELF_LOG]:
+        if ints[PK_SELF_LOG] and (code == 1 or code & 8):
             onboard_log_packed(buf, ints)
             code |= 4
     return code
+
+
+@jit
+def fix_drawn(lat, lon, h, ve, vn, vu, e, sigma_h, sigma_v, sigma_vel):
+    """A receiver's fix of the truth (rad, rad, m; ENU velocity, m/s) with its white errors: the standard
+    normal draws `e` (east, north and up position, then the ENU velocity) scaled by its 1-sigma accuracy
+    (horizontal and vertical, m; velocity, m/s). ``(lat, lon, h, ve, vn, vu)``."""
+    m, n = radii(lat)
+    return (lat + sigma_h * e[1] / (m + h), lon + sigma_h * e[0] / ((n + h) * math.cos(lat)), h + sigma_v * e[2],
+            ve + sigma_vel * e[3], vn + sigma_vel * e[4], vu + sigma_vel * e[5])
+
+
+@jit
+def fix_variances(lat, h, sigma_h, sigma_v, sigma_vel):
+    """A fix's noise variances in the filter's units (rad^2, rad^2, m^2, then (m/s)^2 three times) at the
+    latitude `lat` (rad) and height `h` (m), from the receiver's 1-sigma accuracy (m, m, m/s)."""
+    m, n = radii(lat)
+    v = sigma_vel * sigma_vel
+    a, b = sigma_h / (m + h), sigma_h / ((n + h) * math.cos(lat))
+    return a * a, b * b, sigma_v * sigma_v, v, v, v
+
+
+@jit
+def onboard_fix_drawn(buf, ints, tt, limit, lat, lon, h, vn, ve, vd):
+    """The fix of a receiver without latency at the run's time `tt` (s) on the packed LooseEKF
+    (:func:`onboard_fix`), its errors the next row of the receiver's draws (``gz``; the row is used in an
+    outage too, as :meth:`afcs.nav.gnss.GnssReceiver.measure` uses it), none from fewer than four
+    trackable satellites (`limit`). The truth is geodetic (rad, m) and NED velocity (m/s)."""
+    row = ints[PK_GZ]
+    ints[PK_GZ] = row + 1
+    if round(limit) < 4:
+        return
+    o, sc = ints[_GZ] + 6 * row, ints[_SCAL]
+    sh, sv, sw = buf[sc + 5], buf[sc + 6], buf[sc + 7]
+    f = fix_drawn(lat, lon, h, ve, vn, -vd, buf[o:o + 6], sh, sv, sw)
+    r = fix_variances(lat, h, sh, sv, sw)
+    onboard_fix(buf, ints, tt, f[0], f[1], f[2], f[3], f[4], f[5], r[0], r[1], r[2], r[3], r[4], r[5])
 
 
 @jit
@@ -992,7 +1046,7 @@ def onboard_fix(buf, ints, t, lat, lon, h, ve, vn, vu, r0, r1, r2, r3, r4, r5):
     o = ints[_SCAL]
     if ints[PK_K] > 1:
         compensated(x, buf[ints[_INC]:ints[_INC] + 6], gb, ab, buf[o + 2], buf[ints[_OUT]:ints[_OUT] + 6])
-    buf[o + 3], buf[o + 4] = 1.0, nis
+    buf[o + 3], buf[o + 4], buf[o + 8] = 1.0, nis, nis
     return nis
 
 
@@ -1001,30 +1055,33 @@ def onboard_batch(buf, ints, z, queue, start):
     """:func:`onboard_interval` on the steps queued since the last call: `queue` holds each step's truth
     rate and specific force (6 a step, rad/s then m/s^2), then, when the last step owes a log or a fix,
     its truth's position, velocity and attitude (9: lat, lon, h, vn, ve, vd, phi, theta, psi, in rad, m,
-    m/s). The steps from `start` on are taken; only the last may owe something.
+    m/s), the run's time (s) and the satellites trackable (0 in an outage). The steps from `start` on
+    are taken; only the last may owe something.
 
     Returns
     -------
     (int, int, int)
-        The steps done (all of them, or fewer when the draws' block ran out: then the code is -1, and the
-        call goes again from there with the next block), the last step's code (:func:`onboard_interval`)
-        and the count of the next step that owes a log or a fix (1: the reset's instant).
+        The steps done (all of them, or fewer when a block of draws ran out: then the code is -1 for the
+        IMU's, -2 for the receiver's, and the call goes again from there with the next block), the last
+        step's code (:func:`onboard_interval`) and the count of the next step that owes a log or a fix
+        (1: the reset's instant).
     """
-    truth = len(queue) % 6 == 3
-    n = (len(queue) - 9) // 6 if truth else len(queue) // 6
+    truth = len(queue) % 6 == 5
+    n = (len(queue) - 11) // 6 if truth else len(queue) // 6
     t = 6 * n
     code = 0
     for i in range(start, n):
         j = 6 * i
         if i < n - 1 or not truth:
-            code = onboard_interval(buf, ints, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, queue[j],
+            code = onboard_interval(buf, ints, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, queue[j],
                                     queue[j + 1], queue[j + 2], queue[j + 3], queue[j + 4], queue[j + 5], i == n - 1)
         else:
             code = onboard_interval(buf, ints, z, queue[t], queue[t + 1], queue[t + 2], queue[t + 3], queue[t + 4],
-                                    queue[t + 5], queue[t + 6], queue[t + 7], queue[t + 8], queue[j], queue[j + 1],
-                                    queue[j + 2], queue[j + 3], queue[j + 4], queue[j + 5])
+                                    queue[t + 5], queue[t + 6], queue[t + 7], queue[t + 8], queue[t + 9],
+                                    queue[t + 10], queue[j], queue[j + 1], queue[j + 2], queue[j + 3], queue[j + 4],
+                                    queue[j + 5])
         if code < 0:
-            return i, -1, 0
+            return i, code, 0
     k, log_every, fix_every = ints[PK_K], ints[PK_LOG], ints[PK_FIX]
     due = k + log_every - (k - 1) % log_every
     if fix_every > 0:

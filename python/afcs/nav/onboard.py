@@ -220,6 +220,7 @@ class Navigator(Law):
         self.flush()
         if self._fast:
             self._ekf.ins.has_prev = bool(self._ints[kernels.PK_FLAGS])
+            self._ekf.nis = float(self._scal[8])
         return self._ekf
 
     @property
@@ -286,9 +287,15 @@ class Navigator(Law):
                   "wf": (self, "_wf"), "x": ins.state, "prev": (ins, "_prev"), "gb": (ekf, "gyro_bias"),
                   "ab": (ekf, "accel_bias"), "acc": (ekf, "_acc"), "hist": (ekf, "_hist"), "P": ekf,
                   "taus": (ekf, "_taus"), "qc": (ekf, "_qc"), "inc": (self, "_inc"), "out": (self, "_sensors"),
-                  "tm": (self, "_truth_m"), "sums": self._stats}
+                  "tm": (self, "_truth_m"), "sums": self._stats, "gz": (self, "_gz")}
+        # a receiver without latency has its fixes taken inside the compiled interval, its draws in the
+        # packed state (the rows it would have drawn itself, block by block)
+        inline = self.gnss is not None and not self._latent
+        a = self.gnss.accuracy if self.gnss is not None else None
+        self._gz = np.zeros((GnssReceiver.BLOCK if inline else 0, 6))
         self._scal = np.array([float(ins.hold_height) if hold else 0.0, ekf.covariance_dt, 1.0 / s.imu_hz,
-                               self._fixed, self._nis])
+                               self._fixed, self._nis, *((a.horizontal, a.vertical, a.velocity) if a else (0.0,) * 3),
+                               ekf.nis])
         self._logv = np.zeros(len(NAV_LOGS))
         owners.update(scal=(self, "_scal"), log=(self, "_logv"))
         arrays = {}
@@ -311,6 +318,7 @@ class Navigator(Law):
         ints[kernels.PK_ROWS] = len(ekf._hist)
         # a delayed fix may wait from step to step: then every step goes by the interpreter's path
         ints[kernels.PK_SELF_LOG] = int(not self._latent)
+        ints[kernels.PK_GZ] = ints[kernels.PK_GROWS] = len(self._gz)      # drawn at the first fix
         self._buf, self._ints = buf, ints
         self._views()
         self._z = np.zeros((0, imu.gyro_draws + imu.accel_draws))
@@ -376,16 +384,21 @@ class Navigator(Law):
         # the compiled chain: the truth's rate and force queued, the intervals run when the step owes
         # something (a log, a fix) or the solution is read (flush): the same arithmetic on the same
         # samples, in one call for several intervals
-        self._queue += v[9:15]
+        q = self._queue
+        q += v[9:15]
         self._k += 1
         if self._k < self._due:
             return self._outv
-        self._queue += v[0:9]
+        tt = t - self.t0
+        q += v[0:9]
+        q.append(tt)
+        # the satellites a fix may use: none in an outage
+        q.append(0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else v[15])
         code = self._run_queue()
         if code & 4:
             self._outv = tuple(self._logv.tolist())
             return self._outv
-        return self._owed(t - self.t0, v, code)
+        return self._owed(tt, v, code)
 
     def _run_queue(self):
         """Run the queued intervals (compiled); the last one's code (:func:`afcs.nav.kernels.onboard_interval`).
@@ -400,8 +413,13 @@ class Navigator(Law):
                     # a delayed fix may be waiting: every step looks
                     self._due = self._k + 1
                 return code
-            self._z = self._imu.block()
-            self._ints[kernels.PK_Z] = 0
+            if code == -1:
+                self._z = self._imu.block()
+                self._ints[kernels.PK_Z] = 0
+            else:
+                # the receiver's next block, in place: the sequence its own measure draws
+                self.gnss.rng.standard_normal(out=self._gz)
+                self._ints[kernels.PK_GZ] = 0
 
     def flush(self):
         """Run the intervals queued since the last step that owed something: the INS, its covariance, the IMU
@@ -415,7 +433,7 @@ class Navigator(Law):
         (bit 1); the logs (a tuple of :data:`NAV_LOGS`)."""
         s, ekf, gnss = self.s, self._ekf, self.gnss
         fixed = False
-        due = bool(code & 2)
+        due = bool(code & 2) and not code & 8          # 8: taken inside the compiled interval
         log = bool(code & 1) or self._outv is None
         pending = gnss is not None and gnss._pending
         if not (due or log or pending):
