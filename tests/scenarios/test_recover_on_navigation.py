@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from afcs.errors import ParameterError
-from afcs.laws.base import Law
+from afcs.laws.base import Law, vector_step_of
 from afcs.nav.onboard import NAV_REPLACES, Navigator, NavSettings, OnNavigation
 from afcs.scenarios import get_scenario
 
@@ -59,6 +59,51 @@ def test_the_law_reads_the_navigation_solution_and_the_rest_as_it_was():
     assert set(NAV_REPLACES) >= {"lat", "lon", "x", "y", "h", "phi", "theta", "psi", "p", "q", "r"}
     with pytest.raises(ParameterError, match="whole divisor"):
         OnNavigation(type("Fast", (_Probe,), {"rate_hz": 80.0})(), nav)
+
+
+class _VectorProbe(_Probe):
+    """The probe with a step on sequences, returning a command and a log."""
+
+    commands = ("cmd",)
+    logs = ("echo_lat",)
+
+    def step(self, t, m):
+        self.seen.append(dict(m))
+        return {"cmd": m["phi"], "echo_lat": m["lat"]}
+
+    @vector_step_of(step)
+    def step_vector(self, t, v):
+        return self.step(t, dict(zip(self.measures, v)))["cmd"], v[0]
+
+
+@pytest.mark.parametrize("probe", [_Probe, _VectorProbe])
+def test_at_every_law_step_the_law_reads_the_solution_of_that_step(probe):
+    """OnNavigation's step on sequences (what a Simulation calls) and on dicts give the law the solution
+    at the step it runs (its position, attitude, the compensated gyros), whether the law steps on dicts
+    or on sequences, and the same outputs, the navigator's logs after the law's."""
+    def truth(k):
+        return _truth(phi=0.2 * math.sin(k / 10.0), **{"sensors/imu/gyro-x-rad_sec": 0.02 * math.cos(k / 10.0)})
+
+    flown = []
+    for vector in (True, False):
+        nav = Navigator(NavSettings(imu_hz=40.0, seed=4))
+        w = OnNavigation(probe(), nav)
+        w.reset(0.0, truth(0))
+        outs = []
+        for k in range(1, 81):
+            m = truth(k)
+            out = w.step_vector(k / 40.0, [m[n] for n in w.measures]) if vector else w.step(k / 40.0, m)
+            outs.append(tuple(out) if vector else tuple(out[n] for n in w.commands + w.logs))
+            if k % 2 == 1:                          # the law stepped here (at 20 Hz)
+                seen, st = w.law.seen[-1], nav.ekf.state
+                assert seen["lat"] == st.lat and seen["phi"] == st.euler[0], k
+                assert seen["psi"] == pytest.approx(st.euler[2] % (2 * math.pi), abs=1e-15)
+                assert seen["vcas"] == m["vcas"]
+        assert len(w.law.seen) == 41 and len(outs[-1]) == len(w.commands) + len(w.logs)
+        flown.append(outs)
+    assert np.array_equal(np.array(flown[0]), np.array(flown[1]), equal_nan=True)
+    if probe is _VectorProbe:
+        assert w._law_vector and flown[0][-2][0] == w.law.seen[-1]["phi"]
 
 
 def test_the_autopilot_flies_the_profile_on_a_tactical_ins():

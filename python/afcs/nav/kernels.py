@@ -1090,6 +1090,16 @@ def onboard_batch(buf, ints, z, queue, start):
 
 
 @jit
+def onboard_read(buf, ints, z, queue, lat, lon, h_ell, h, north, east):
+    """:func:`onboard_batch` on `queue` from its start, then :func:`solution_measures` of the solution
+    it leaves, with the truth's `lat` ... `east`: ``(steps done, code, next due, measures)``, the
+    measures of a partial batch (a negative code) not to be used."""
+    i, code, due = onboard_batch(buf, ints, z, queue, 0)
+    o, so = ints[_X], ints[_OUT]
+    return i, code, due, solution_measures(buf[o:o + 11], buf[so:so + 6], lat, lon, h_ell, h, north, east)
+
+
+@jit
 def onboard_log_packed(buf, ints):
     """:func:`onboard_log` on the packed state against the truth stored at the last log step; the fix
     mark and NIS (the logs' last two, kept in ``scal[3:5]`` from the fixes since the last log) start again
@@ -1130,6 +1140,24 @@ def onboard_log(x, truth_m, gb_est, ab_est, gb, ab, P, out, sums):
     out[17] = nees(e, P)
     add_stats(sums, out[9], out[10], out[11], out[13])
     return t
+
+
+@jit
+def solution_measures(x, sensors, lat, lon, h_ell, h, north, east):
+    """What a law flying on the navigation solution reads instead of the truth, in the order of
+    :data:`afcs.nav.onboard.NAV_REPLACES`: from the solution `x` (11) and the compensated sensors
+    (`sensors`: rates, rad/s, then specific force, m/s^2), with the truth's geodetic position (rad, rad,
+    ellipsoidal height m), height above ground `h` (m) and position north and east of the start
+    (`north`, `east`, m) moved by the INS's errors."""
+    hn = h + (x[2] - h_ell)
+    m, n = radii(lat)
+    d = x[1] - lon
+    d -= 2.0 * math.pi * round(d / (2.0 * math.pi))
+    roll, pitch, yaw = euler_from_dcm(dcm_from_quat(x[6:10]))
+    ve, vn, vu = x[3], x[4], x[5]
+    return (x[0], x[1], north + (x[0] - lat) * (m + h_ell), east + d * (n + h_ell) * math.cos(lat), -hn, hn,
+            vn, ve, -vu, vu, math.hypot(ve, vn), roll, pitch, yaw % (2.0 * math.pi), sensors[0], sensors[1],
+            sensors[2], sensors[3], sensors[4], sensors[5])
 
 
 @jit

@@ -15,15 +15,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from operator import itemgetter
 
 import numpy as np
 
-from ..errors import ParameterError
+from ..errors import AfcsError, ParameterError
 from ..laws.base import Law, vector_step_of
 from ..validation import check_numbers
 from . import kernels
 from .ekf import LooseEKF, LooseSettings, perturbed
-from .frames import radii
 from .gnss import GnssReceiver, get_gnss
 from .imu import Imu, get_grade
 from .rotations import dcm_from_euler, quat_from_dcm
@@ -400,26 +400,51 @@ class Navigator(Law):
             return self._outv
         return self._owed(tt, v, code)
 
-    def _run_queue(self):
-        """Run the queued intervals (compiled); the last one's code (:func:`afcs.nav.kernels.onboard_interval`).
-        Sets the next step that owes something."""
-        queue = np.array(self._queue)
-        self._queue = []
-        i = 0
+    def _run_queue(self, queue=None, i=0, code=0):
+        """Run the queued intervals (compiled), or the rest of `queue` from its `i`-th step after a call
+        that returned `code` (-1, -2: a block of draws ran out); the last one's code
+        (:func:`afcs.nav.kernels.onboard_interval`). Sets the next step that owes something."""
+        if queue is None:
+            queue = np.array(self._queue)
+            self._queue = []
         while True:
+            if code == -1:
+                self._z = self._imu.block()
+                self._ints[kernels.PK_Z] = 0
+            elif code == -2:
+                # the receiver's next block, in place: the sequence its own measure draws
+                self.gnss.rng.standard_normal(out=self._gz)
+                self._ints[kernels.PK_GZ] = 0
             i, code, self._due = kernels.onboard_batch(self._buf, self._ints, self._z, queue, i)
             if code >= 0:
                 if self._latent:
                     # a delayed fix may be waiting: every step looks
                     self._due = self._k + 1
                 return code
-            if code == -1:
-                self._z = self._imu.block()
-                self._ints[kernels.PK_Z] = 0
-            else:
-                # the receiver's next block, in place: the sequence its own measure draws
-                self.gnss.rng.standard_normal(out=self._gz)
-                self._ints[kernels.PK_GZ] = 0
+
+    def solution_measures(self, lat, lon, h_ell, h, north, east):
+        """What a law flying on the solution reads instead of the truth, at the last step
+        (:func:`afcs.nav.kernels.solution_measures`, :data:`NAV_REPLACES` order), with the queued
+        intervals run in the same compiled call."""
+        if self._fast and self._queue:
+            queue = np.array(self._queue)
+            self._queue = []
+            i, code, self._due, out = kernels.onboard_read(self._buf, self._ints, self._z, queue, lat, lon, h_ell,
+                                                           h, north, east)
+            if code >= 0:
+                if self._latent:
+                    self._due = self._k + 1
+                return out
+            self._run_queue(queue, i, code)
+        x, sensors = self.solution()
+        return kernels.solution_measures(x, sensors, lat, lon, h_ell, h, north, east)
+
+    def solution(self):
+        """``(x, sensors)``: the solution array (:class:`afcs.nav.strapdown.NavState`'s ``x``) and the
+        compensated gyros and accelerometers (6, body axes, rad/s then m/s^2) at the last step; views,
+        valid until the next step."""
+        self.flush()
+        return self._ekf.state.x, self._sensors
 
     def flush(self):
         """Run the intervals queued since the last step that owed something: the INS, its covariance, the IMU
@@ -522,41 +547,52 @@ class OnNavigation(Law):
         self.measures = tuple(dict.fromkeys((*law.measures, *navigator.measures, "h")))
         self.commands = law.commands
         self.logs = tuple(law.logs) + tuple(navigator.logs)
+        at = {n: i for i, n in enumerate(self.measures)}
+        self._nav_values = itemgetter(*[at[n] for n in navigator.measures])
+        # the truth the substitution needs (a position not measured: 0, unused), and the law's measurements,
+        # each from the solution's values (s) or the measured ones (v): generated once
+        truth = [f"v[{at[n]}]" if n in at else "0.0" for n in ("lat", "lon", "h_ell", "h", "x", "y")]
+        self._truth_values = eval("lambda v: (" + ", ".join(truth) + ")")  # noqa: S307 (our own source)
+        replaced = {n: j for j, n in enumerate(NAV_REPLACES)}
+        terms = [f"s[{replaced[n]}]" if n in replaced else f"v[{at[n]}]" for n in law.measures]
+        self._law_values = eval("lambda v, s: [" + ", ".join(terms) + "]")  # noqa: S307 (our own source)
+        from ..sim.simulation import _vector_step
+
+        self._law_vector = _vector_step(law)
+        self._outputs = tuple(law.commands) + tuple(law.logs)
 
     @property
     def events(self):
         return self.law.events
 
-    def _substitute(self, m, nav):
-        st = self.nav.ekf.state
-        v = st.v
-        out = dict(m)
-        h = m["h"] + (st.h - m["h_ell"])
-        out.update(lat=st.lat, lon=st.lon, h=h, z=-h, vn=v[1], ve=v[0], vd=-v[2], hdot=v[2],
-                   vground=math.hypot(v[0], v[1]))
-        if "x" in m or "y" in m:
-            mm, nn = radii(m["lat"])
-            if "x" in m:
-                out["x"] = m["x"] + (st.lat - m["lat"]) * (mm + m["h_ell"])
-            if "y" in m:
-                out["y"] = m["y"] + math.remainder(st.lon - m["lon"], 2 * math.pi) * (nn + m["h_ell"]) * \
-                    math.cos(m["lat"])
-        roll, pitch, yaw = st.euler
-        out.update(phi=roll, theta=pitch, psi=yaw % (2 * math.pi))
-        out.update(p=self.nav.rates[0], q=self.nav.rates[1], r=self.nav.rates[2])
-        f = self.nav.specific_force
-        out.update(fx_cg=f[0], fy_cg=f[1], fz_cg=f[2])
-        return {k: out[k] for k in self.law.measures}
+    def _substitute(self, m):
+        """The law's measurements (a dict) from the solution and the measurements `m`."""
+        v = [m[n] for n in self.measures]
+        return dict(zip(self.law.measures, self._law_values(v, self.nav.solution_measures(*self._truth_values(v)))))
 
     def reset(self, t0, m):
         self.nav.reset(t0, m)
         self._k = 0
         self._last = None
-        self.law.reset(t0, self._substitute(m, None))
+        self.law.reset(t0, self._substitute(m))
 
     def step(self, t, m):
-        nav = self.nav.step(t, m)
+        return dict(zip(self.commands + self.logs, self.step_vector(t, [m[n] for n in self.measures])))
+
+    @vector_step_of(step, per_instance=True)
+    def step_vector(self, t, v):
+        """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the law's commands and
+        logs then the navigator's logs out."""
+        nav = self.nav.step_vector(t, self._nav_values(v))
         if self._k % self.every == 0 or self._last is None:
-            self._last = self.law.step(t, self._substitute(m, nav))
+            values = self._law_values(v, self.nav.solution_measures(*self._truth_values(v)))
+            if self._law_vector:
+                self._last = tuple(self.law.step_vector(t, values))
+            else:
+                res = self.law.step(t, dict(zip(self.law.measures, values)))
+                missing = [c for c in self.law.commands if c not in res]
+                if missing:
+                    raise AfcsError(f"law {type(self.law).__name__} did not return command {missing[0]!r}")
+                self._last = tuple(res.get(k, math.nan) for k in self._outputs)
         self._k += 1
-        return {**self._last, **nav}
+        return self._last + nav
