@@ -340,7 +340,10 @@ class NavBenchResult:
         more run, the Navigator's ``steps``, their wall time ``navigator_wall_s`` and the median wall
         microseconds of its steps by kind: ``plain_step_us`` (a step that queues its interval),
         ``log_step_us`` (one that runs the queued intervals and the 10 Hz diagnostics) and ``fix_step_us``
-        (one that also takes a GNSS fix and its update).
+        (one that also takes a GNSS fix and its update); ``flown_share`` (``flown_share_p10``,
+        ``flown_share_p90``): the same flight's added CPU time when the autopilot flies on the solution
+        (:class:`afcs.nav.onboard.OnNavigation`, reading it at every one of its 40 Hz steps) against
+        flying on the truth.
     """
 
     rows: list
@@ -490,6 +493,9 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
         row = {"imu_hz": hz, "simulated_s": seconds, **_paired_flights(
             lambda nav: profile_simulation(nav, seconds), NavSettings(imu_hz=hz), seconds, RECORD_HZ)}
         row.update(_navigator_steps(hz, seconds))
+        flown = _paired_flights(lambda nav: profile_simulation(nav, seconds, flown=True), NavSettings(imu_hz=hz),
+                                seconds, RECORD_HZ)
+        row.update({f"flown_{k}": v for k, v in flown.items() if k.startswith("share")})
         in_loop.append(row)
     return NavBenchResult(rows, in_loop)
 

@@ -745,12 +745,15 @@ def cmd_bench(args):
         print("In a closed-loop flight (B747RECOVER on its autopilot, JSBSim at 120 Hz; the two flights in turns, "
               "2 s at a time, CPU time; the trim and the model's load left out):")
         print(f"{'IMU Hz':>7} {'sim s':>6} {'CPU s without':>14} {'CPU s with':>11} {'added share':>12} "
-              f"{'(p10-p90)':>10} {'us a step: plain':>17} {'log':>6} {'fix':>6}")
+              f"{'(p10-p90)':>10} {'us a step: plain':>17} {'log':>6} {'fix':>6} {'flown on it':>12} {'(p10-p90)':>10}")
         for r in res.in_loop:
             spread = f"{100.0 * r['share_p10']:.0f}-{100.0 * r['share_p90']:.0f}%"
+            flown = f"{100.0 * r['flown_share_p10']:.0f}-{100.0 * r['flown_share_p90']:.0f}%"
             print(f"{r['imu_hz']:7.0f} {r['simulated_s']:6.0f} {r['cpu_without_s']:14.2f} {r['cpu_with_s']:11.2f} "
                   f"{100.0 * r['share']:11.0f}% {spread:>10} {r['plain_step_us']:17.1f} {r['log_step_us']:6.1f} "
-                  f"{r['fix_step_us']:6.1f}")
+                  f"{r['fix_step_us']:6.1f} {100.0 * r['flown_share']:11.0f}% {flown:>10}")
+        print("added share: the Navigator beside the autopilot, against the flight without it; flown on it: the "
+              "autopilot flying on its solution, against flying on the truth")
         return 0
 
     if args.ftc:

@@ -29,11 +29,13 @@ NEES_CHECKS = {
 }
 
 
-def profile_simulation(nav, duration, weight_t=300.0, events=()):
-    """The Simulation of :func:`fly_profile`, trimmed, its laws and events added, not yet run."""
+def profile_simulation(nav, duration, weight_t=300.0, events=(), flown=False):
+    """The Simulation of :func:`fly_profile`, trimmed, its laws and events added, not yet run; with
+    `flown`, the autopilot flies on the navigation solution (:class:`afcs.nav.onboard.OnNavigation`)
+    instead of beside it."""
     from ..laws.transport import Autopilot, YawDamper
     from ..model import load
-    from ..nav.onboard import Navigator
+    from ..nav.onboard import Navigator, OnNavigation
     from ..sim import Simulation
     from .recover import profile_plan, start_commands, start_trim
 
@@ -41,8 +43,12 @@ def profile_simulation(nav, duration, weight_t=300.0, events=()):
     sim = Simulation("B747RECOVER", dt=1 / 120)
     sim.set_trim(tr)
     sim.add_law(YawDamper())
-    sim.add_law(Autopilot(profile_plan(210.0, 170.0, 60.0), start_commands(tr)))
-    if nav is not None:
+    autopilot = Autopilot(profile_plan(210.0, 170.0, 60.0), start_commands(tr))
+    if nav is not None and flown:
+        sim.add_law(OnNavigation(autopilot, Navigator(nav, duration)))
+    else:
+        sim.add_law(autopilot)
+    if nav is not None and not flown:
         sim.add_law(Navigator(nav, duration))
     for e in events:
         sim.add_event(e)
