@@ -27,7 +27,10 @@
   -2.5, -1.7, -1.1), its derivative acting on the reference rate minus the
   climb rate.
   The roll and pitch integrators trim out a rotor fault's moment; the
-  altitude integrator trims out a thrust loss.
+  altitude integrator trims out a thrust loss. Disengaged, the channels do
+  not run: the integrators keep their values and take up from them when the
+  stabiliser is engaged again (a hold on "not engaged" could never act
+  inside a channel that runs only while engaged).
 -->
 <system name="QballX4-stabiliser" role="flight-control">
   <property value="0">ap/qballx4/altitude-setpoint-m</property>
@@ -45,10 +48,6 @@
   <property value="4">ap/qballx4/yaw-ki</property>
 
   <channel name="stabiliser state" execute="ap/qballx4/engage">
-    <fcs_function name="integrator-hold">
-      <function> <lt> <property>ap/qballx4/engage</property> <value>0.5</value> </lt> </function>
-      <output>ap/qballx4/integrator-hold</output>
-    </fcs_function>
     <actuator name="altitude-reference">
       <input>ap/qballx4/altitude-setpoint-m</input>
       <rate_limit>0.5</rate_limit>
@@ -83,7 +82,6 @@
     </fcs_function>
     <integrator name="altitude-error-integral">
       <input>ap/qballx4/altitude-error-for-integral-m</input>
-      <trigger>ap/qballx4/integrator-hold</trigger>
       <c1>1</c1>
       <clipto> <min>-2</min> <max>2</max> </clipto>
       <output>ap/qballx4/altitude-error-integral-m_sec</output>
@@ -141,17 +139,17 @@
       <output>ap/qballx4/psi-error-rad</output>
     </fcs_function>
     <integrator name="phi-error-integral">
-      <input>ap/qballx4/phi-error-rad</input> <trigger>ap/qballx4/integrator-hold</trigger> <c1>1</c1>
+      <input>ap/qballx4/phi-error-rad</input> <c1>1</c1>
       <clipto> <min>-0.5</min> <max>0.5</max> </clipto>
       <output>ap/qballx4/phi-error-integral-rad_sec</output>
     </integrator>
     <integrator name="theta-error-integral">
-      <input>ap/qballx4/theta-error-rad</input> <trigger>ap/qballx4/integrator-hold</trigger> <c1>1</c1>
+      <input>ap/qballx4/theta-error-rad</input> <c1>1</c1>
       <clipto> <min>-0.5</min> <max>0.5</max> </clipto>
       <output>ap/qballx4/theta-error-integral-rad_sec</output>
     </integrator>
     <integrator name="psi-error-integral">
-      <input>ap/qballx4/psi-error-rad</input> <trigger>ap/qballx4/integrator-hold</trigger> <c1>1</c1>
+      <input>ap/qballx4/psi-error-rad</input> <c1>1</c1>
       <clipto> <min>-1</min> <max>1</max> </clipto>
       <output>ap/qballx4/psi-error-integral-rad_sec</output>
     </integrator>
