@@ -26,6 +26,12 @@ class PIDGains:
     kd: float = 0.0
     i_limit: float = float("inf")
 
+    @property
+    def integral_bound(self):
+        """Bound on the integral state (error unit x s) that keeps its contribution within `i_limit`; 0
+        without an integral gain."""
+        return self.i_limit / self.ki if self.ki else 0.0
+
 
 class PID:
     """One PID channel: ``u = kp e + ki int(e) + kd (rate_ref - rate)``.
@@ -55,13 +61,13 @@ class PID:
     def __init__(self, gains, dt):
         self.kp, self.ki, self.kd = gains.kp, gains.ki, gains.kd
         self.dt = dt
-        self.i_max = gains.i_limit / gains.ki if gains.ki else 0.0
+        self.i_max = gains.integral_bound
         self.integral = 0.0
 
     def set_gains(self, gains):
         """Take new gains, keeping the integral state (its output share rescales with ki)."""
         self.kp, self.ki, self.kd = gains.kp, gains.ki, gains.kd
-        self.i_max = gains.i_limit / gains.ki if gains.ki else 0.0
+        self.i_max = gains.integral_bound
         m = self.i_max
         self.integral = m if self.integral > m else (-m if self.integral < -m else self.integral)
 

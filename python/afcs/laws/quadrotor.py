@@ -195,7 +195,7 @@ class CascadedPID(Law):
         g = self.geometry
         vals = [1.0 / settings.rate_hz]
         for gains in (settings.horizontal, settings.vertical, settings.attitude, settings.yaw):
-            vals += [gains.kp, gains.ki, gains.kd, gains.i_limit / gains.ki if gains.ki else 0.0]
+            vals += [gains.kp, gains.ki, gains.kd, gains.integral_bound]
         vals += [settings.max_tilt, self._psi_ref, self._effectiveness, g.mass, g.gravity, g.ixx, g.iyy, g.izz,
                  g.arm, g.motor_gain, g.torque_ratio, g.pwm_max]
         return np.array(vals, dtype=float)
