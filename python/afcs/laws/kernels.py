@@ -24,6 +24,11 @@ CPID_PARAMS = ("dt", "h_kp", "h_ki", "h_kd", "h_imax", "v_kp", "v_ki", "v_kd", "
                "a_kp", "a_ki", "a_kd", "a_imax", "y_kp", "y_ki", "y_kd", "y_imax",
                "max_tilt", "psi_ref", "effectiveness", "mass", "gravity", "ixx", "iyy", "izz",
                "arm", "motor_gain", "torque_ratio", "pwm_max")
+# the places the kernel reads (constants to the compiler): named from the layout, not typed as numbers
+(_DT, _H, _V, _A, _Y, _TILT, _PSI_REF, _EFF, _MASS, _GRAVITY, _IXX, _IYY, _IZZ, _ARM, _K, _K_PSI,
+ _PWM_MAX) = (CPID_PARAMS.index(n) for n in ("dt", "h_kp", "v_kp", "a_kp", "y_kp", "max_tilt", "psi_ref",
+                                             "effectiveness", "mass", "gravity", "ixx", "iyy", "izz", "arm",
+                                             "motor_gain", "torque_ratio", "pwm_max"))
 
 
 @jit
@@ -70,7 +75,7 @@ def minimum_jerk(times, points, t):
 @jit
 def _pid(integral, k, par, base, error, rate_error):
     """One PID channel of :class:`afcs.laws.PID`: clamped rectangle-rule integral, then the output."""
-    i = integral[k] + error * par[0]
+    i = integral[k] + error * par[_DT]
     m = par[base + 3]
     integral[k] = m if i > m else (-m if i < -m else i)
     return par[base] * error + par[base + 1] * integral[k] + par[base + 2] * rate_error
@@ -104,11 +109,11 @@ def cascaded_pid(integral, par, xr, yr, zr, vxr, vyr, vzr, axr, ayr, azr,
     tuple of 6 float
         The four PWMs, clipped, and the commanded roll and pitch (rad).
     """
-    a_n = axr + _pid(integral, 0, par, 1, xr - x, vxr - vn)
-    a_e = ayr + _pid(integral, 1, par, 1, yr - y, vyr - ve)
-    a_d = azr + _pid(integral, 2, par, 5, zr - z, vzr - vd)
+    a_n = axr + _pid(integral, 0, par, _H, xr - x, vxr - vn)
+    a_e = ayr + _pid(integral, 1, par, _H, yr - y, vyr - ve)
+    a_d = azr + _pid(integral, 2, par, _V, zr - z, vzr - vd)
     # thrust_and_attitude
-    gravity, tilt = par[21], par[17]
+    gravity, tilt = par[_GRAVITY], par[_TILT]
     lift = gravity - a_d
     if lift < 0.1 * gravity:
         lift = 0.1 * gravity
@@ -117,18 +122,18 @@ def cascaded_pid(integral, par, xr, yr, zr, vxr, vyr, vzr, axr, ayr, azr,
     phi_c = _clip(math.atan2((c * a_e - s * a_n) * math.cos(theta_c), lift), -tilt, tilt)
     # QuadrotorGeometry.tilted_thrust
     ct = math.cos(phi) * math.cos(theta)
-    thrust = par[20] * lift / (ct if ct > 0.5 else 0.5)
-    d_psi = par[18] - psi
+    thrust = par[_MASS] * lift / (ct if ct > 0.5 else 0.5)
+    d_psi = par[_PSI_REF] - psi
     e_psi = math.atan2(math.sin(d_psi), math.cos(d_psi))
-    roll = par[22] * _pid(integral, 3, par, 9, phi_c - phi, -p)
-    pitch = par[23] * _pid(integral, 4, par, 9, theta_c - theta, -q)
-    yaw = par[24] * _pid(integral, 5, par, 13, e_psi, -r)
+    roll = par[_IXX] * _pid(integral, 3, par, _A, phi_c - phi, -p)
+    pitch = par[_IYY] * _pid(integral, 4, par, _A, theta_c - theta, -q)
+    yaw = par[_IZZ] * _pid(integral, 5, par, _Y, e_psi, -r)
     # QuadrotorGeometry.mix and clip_pwm
     col = thrust / 4.0
-    dl = roll / (2.0 * par[25])
-    dm = pitch / (2.0 * par[25])
-    dn = yaw / (4.0 * par[27])
-    k, eff, top = par[26], par[19], par[28]
+    dl = roll / (2.0 * par[_ARM])
+    dm = pitch / (2.0 * par[_ARM])
+    dn = yaw / (4.0 * par[_K_PSI])
+    k, eff, top = par[_K], par[_EFF], par[_PWM_MAX]
     return (_clip((col - dm - dn) / k / eff, 0.0, top), _clip((col + dm - dn) / k / eff, 0.0, top),
             _clip((col + dl + dn) / k / eff, 0.0, top), _clip((col - dl + dn) / k / eff, 0.0, top),
             phi_c, theta_c)
