@@ -16,6 +16,12 @@ def model():
     return load("QballX4", bare=True)
 
 
+@pytest.fixture(scope="module")
+def hp():
+    """The PWM of each rotor in a hover, m g / (4 K), from the vehicle model."""
+    return hover_simulation(2.0)[1].hover_pwm
+
+
 def test_the_prediction_model_is_the_jsbsim_model(model):
     """The NMPC predicts with the XML compiled to CasADi: 1 s of an uneven PWM step agrees with JSBSim.
 
@@ -47,12 +53,11 @@ def test_the_prediction_model_is_the_jsbsim_model(model):
 
 
 @pytest.mark.parametrize("alpha,seed", [((0.9, 0.7, 0.8, 1.0), 1), ((1.0, 0.55, 0.95, 0.75), 7)])
-def test_mhe_finds_alpha_from_a_short_window(model, alpha, seed):
+def test_mhe_finds_alpha_from_a_short_window(model, hp, alpha, seed):
     """Driven by small random PWMs about the hover, a 1 s window pins alpha down to 1e-3."""
     frame = LocalFrame(LAB_LAT, LAB_LON)
     est = MovingHorizonEstimator(model, 0.1, frame, MHESettings())
     F = local_dynamics(discrete_dynamics(model, 0.1), model, frame)
-    hp = 1.4 * 9.806 / (4 * 120)
     x = local_state(model, dict(x=0, y=0, h=2, u=0, v=0, w=0, phi=0, theta=0, psi=0.3, p=0, q=0, r=0), [hp] * 4)
     rng = np.random.default_rng(seed)
     u_prev = None
@@ -119,13 +124,12 @@ def test_alpha_parameter_is_checked():
         get_scenario("qballx4-mpc-fault").run(alpha="0.9,0.7")
 
 
-def test_compiled_stages_are_the_interpreted_ones(model, monkeypatch):
+def test_compiled_stages_are_the_interpreted_ones(model, hp, monkeypatch):
     """The C-compiled stage and its Jacobians give the interpreted SX functions' numbers; with no compiler
     found the stages fall back to the interpreted functions, and those also match a finite difference."""
     import afcs.laws.mpc as mpc
 
     frame = LocalFrame(LAB_LAT, LAB_LON)
-    hp = 1.4 * 9.806 / (4 * 120)
     x = local_state(model, dict(x=0.3, y=-0.2, h=2, u=0.4, v=-0.1, w=0.05, phi=0.1, theta=-0.05, psi=0.3, p=0.2,
                                 q=-0.1, r=0.05), [hp] * 4)
     u, a = hp * np.array([1.1, 0.9, 1.05, 0.95]), np.array([0.9, 0.7, 0.8, 1.0])

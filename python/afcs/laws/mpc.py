@@ -96,11 +96,24 @@ def discrete_dynamics(model, dt, substeps=2):
     """
     nx, nu = len(model.states), len(model.inputs)
     x, u, a = ca.SX.sym("x", nx), ca.SX.sym("u", nu), ca.SX.sym("alpha", len(ALPHA_PARAMS))
-    p0 = np.array(model.p0()).ravel()
-    p = ca.SX(ca.DM(p0))
+    return ca.Function("F", [x, u, a], [_rk4(model, x, u, _with_alpha(model, a), dt, substeps)], ["x", "u", "alpha"],
+                       ["x_next"])
+
+
+def _with_alpha(model, alpha):
+    """The model's parameters with the rotor effectiveness `alpha` (CasADi symbols) in their places."""
+    p = ca.SX(ca.DM(np.array(model.p0()).ravel()))
     for k, name in enumerate(ALPHA_PARAMS):
-        p[model.index("p", name)] = a[k]
-    return ca.Function("F", [x, u, a], [_rk4(model, x, u, p, dt, substeps)], ["x", "u", "alpha"], ["x_next"])
+        p[model.index("p", name)] = alpha[k]
+    return p
+
+
+def _swapped(model, x, position):
+    """The state `x` with its latitude and longitude replaced by ``position(lat_entry, lon_entry)``'s two
+    values (the local frame's conversions, on CasADi symbols)."""
+    ilat, ilon = model.index("x", "lat"), model.index("x", "lon")
+    a, b = position(x[ilat], x[ilon])
+    return ca.vertcat(*[a if k == ilat else (b if k == ilon else x[k]) for k in range(len(model.states))])
 
 
 def _rk4(model, x, u, p, dt, substeps):
@@ -144,12 +157,7 @@ def local_dynamics(F, model, frame):
     """`F` with the latitude and longitude states replaced by local north and east, m."""
     nx = len(model.states)
     x, u, a = ca.SX.sym("x", nx), ca.SX.sym("u", len(model.inputs)), ca.SX.sym("alpha", len(ALPHA_PARAMS))
-    ilat, ilon = model.index("x", "lat"), model.index("x", "lon")
-    lat, lon = frame.lat_lon(x[ilat], x[ilon])
-    xg = ca.vertcat(*[lat if k == ilat else (lon if k == ilon else x[k]) for k in range(nx)])
-    nxt = F(xg, u, a)
-    north, east = frame.north_east(nxt[ilat], nxt[ilon])
-    out = ca.vertcat(*[north if k == ilat else (east if k == ilon else nxt[k]) for k in range(nx)])
+    out = _swapped(model, F(_swapped(model, x, frame.lat_lon), u, a), frame.north_east)
     return ca.Function("F_local", [x, u, a], [out], ["x", "u", "alpha"], ["x_next"])
 
 
@@ -192,15 +200,8 @@ def stage_functions(model, frame, substeps=1):
     """
     nx, nu = len(model.states), len(model.inputs)
     x, u, a, h = ca.SX.sym("x", nx), ca.SX.sym("u", nu), ca.SX.sym("alpha", len(ALPHA_PARAMS)), ca.SX.sym("h")
-    p = ca.SX(ca.DM(np.array(model.p0()).ravel()))
-    for k, name in enumerate(ALPHA_PARAMS):
-        p[model.index("p", name)] = a[k]
-    ilat, ilon = model.index("x", "lat"), model.index("x", "lon")
-    lat, lon = frame.lat_lon(x[ilat], x[ilon])
-    xk = ca.vertcat(*[lat if k == ilat else (lon if k == ilon else x[k]) for k in range(nx)])
-    xk = _rk4(model, xk, u, p, h, substeps)
-    north, east = frame.north_east(xk[ilat], xk[ilon])
-    xn = ca.vertcat(*[north if k == ilat else (east if k == ilon else xk[k]) for k in range(nx)])
+    xk = _rk4(model, _swapped(model, x, frame.lat_lon), u, _with_alpha(model, a), h, substeps)
+    xn = _swapped(model, xk, frame.north_east)
     names = ["x", "u", "alpha", "h"]
     return (ca.Function("mpc_stage", [x, u, a, h], [xn, ca.jacobian(xn, x), ca.jacobian(xn, u)], names,
                         ["x_next", "dx", "du"]),
@@ -488,21 +489,19 @@ class NonlinearMPC(Law):
             self._build_rti()
 
     def _build_ipopt(self):
-        s, model, n, ix = self.settings, self.model, self.settings.horizon, self._ix
+        s, model, n = self.settings, self.model, self.settings.horizon
         nx, nu = self._nx, self._nu
         # decision variables in local metres, not radians of latitude and
         # longitude (1 cm is 1.6e-9 rad: IPOPT could not tell it from zero)
         Fl = local_dynamics(discrete_dynamics(model, self.interval, s.substeps), model, self.frame)
         xs, us = ca.SX.sym("x", nx), ca.SX.sym("u", nu)
         xds, uhs = ca.SX.sym("xd", 4), ca.SX.sym("uh", nu)
-        c = s.q_position * ((xs[ix["lat"]] - xds[0]) ** 2 + (xs[ix["lon"]] - xds[1]) ** 2)
-        c += s.q_height * (xs[ix["h"]] - xds[2]) ** 2
-        c += s.q_velocity * (xs[ix["u"]] ** 2 + xs[ix["v"]] ** 2 + xs[ix["w"]] ** 2)
-        c += s.q_attitude * (xs[ix["phi"]] ** 2 + xs[ix["theta"]] ** 2)
-        c += s.q_yaw * 2.0 * (1.0 - ca.cos(xs[ix["psi"]] - xds[3]))
-        c += s.q_rates * (xs[ix["p"]] ** 2 + xs[ix["q"]] ** 2 + xs[ix["r"]] ** 2)
-        du = us - uhs
-        L = ca.Function("L", [xs, us, xds, uhs], [c + s.r_pwm * ca.dot(du, du)])
+        # the stage cost (59): the sum of the squared residuals the real-time iteration's Gauss-Newton
+        # steps use (one formula for both)
+        rx, ru = self._residuals()
+        r, e = rx(xs, xds)[0], ru(us, uhs)
+        c = ca.dot(r, r)
+        L = ca.Function("L", [xs, us, xds, uhs], [c + ca.dot(e, e)])
         V = ca.Function("V", [xs, xds], [s.terminal * c])
         X = ca.MX.sym("X", nx, n + 1)
         U = ca.MX.sym("U", nu, n)
