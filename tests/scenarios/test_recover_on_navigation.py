@@ -59,6 +59,10 @@ def test_the_law_reads_the_navigation_solution_and_the_rest_as_it_was():
     assert set(NAV_REPLACES) >= {"lat", "lon", "x", "y", "h", "phi", "theta", "psi", "p", "q", "r"}
     with pytest.raises(ParameterError, match="whole divisor"):
         OnNavigation(type("Fast", (_Probe,), {"rate_hz": 80.0})(), nav)
+    # what the solution replaces is not read from the truth (but north and east, which it moves)
+    rates = OnNavigation(type("Rates", (_Probe,), {"measures": ("p", "q", "r", "hdot", "vground", "z", "x", "vcas")})(),
+                         nav)
+    assert not {"p", "q", "r", "hdot", "vground", "z"} & set(rates.measures) and {"x", "vcas"} <= set(rates.measures)
 
 
 class _VectorProbe(_Probe):

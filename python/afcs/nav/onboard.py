@@ -544,7 +544,10 @@ class OnNavigation(Law):
                                  f"navigator's {navigator.rate_hz:g} Hz")
         self.every = int(round(ratio))
         self.rate_hz = navigator.rate_hz
-        self.measures = tuple(dict.fromkeys((*law.measures, *navigator.measures, "h")))
+        # the law's measurements that the solution replaces are not read (but north and east, which the
+        # solution moves by its error from the truth's)
+        own = [n for n in law.measures if n not in NAV_REPLACES or n in ("x", "y")]
+        self.measures = tuple(dict.fromkeys((*own, *navigator.measures, "h")))
         self.commands = law.commands
         self.logs = tuple(law.logs) + tuple(navigator.logs)
         at = {n: i for i, n in enumerate(self.measures)}
