@@ -9,7 +9,7 @@ import pytest
 from afcs.errors import AfcsError, ParameterError
 from afcs.nav.imu import GRADES
 from afcs.nav.gnss import GnssReceiver
-from afcs.nav.onboard import Navigator, NavSettings
+from afcs.nav.onboard import NAV_LOGS, Navigator, NavSettings
 from afcs.scenarios.ins import fly_profile
 
 
@@ -152,6 +152,46 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkey
     # it flew: the fixes moved the solution and the biases; none came in the outage or from three satellites
     assert np.abs(a.ekf.gyro_bias).max() > 1e-4
     assert fixes == 30 - 3 - 3 - (1 if latency else 0)       # the last one delivered after the run
+
+
+def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch):
+    """Navigator.step_and_read (the step and the solution's substitution in one compiled call, for a law
+    reading the solution at every step) gives what step_vector then solution_measures give, step by step:
+    the logs, the substituted measures, the solution and covariance, through fixes, an outage, three
+    satellites, and the receiver's and the IMU's blocks of draws running out (4 fixes, 64 intervals)."""
+    from afcs.nav.imu import Imu
+
+    monkeypatch.setattr(GnssReceiver, "BLOCK", 4)
+    monkeypatch.setattr(Imu, "BLOCK", 64)
+
+    def truth(k):
+        t = k / 40.0
+        return {"lat": 0.9 + 1e-6 * t, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0 + 3.0 * t, "vn": -100.0 + t,
+                "ve": 5.0 * math.sin(0.3 * t), "vd": -3.0, "phi": 0.3 * math.sin(0.5 * t), "theta": 0.05,
+                "psi": 3.1 + 0.1 * math.sin(0.2 * t), "sensors/imu/gyro-x-rad_sec": 0.15 * math.cos(0.5 * t),
+                "sensors/imu/gyro-y-rad_sec": 0.02 * math.sin(t), "sensors/imu/gyro-z-rad_sec": 0.02,
+                "fx_cg": 0.5 * math.sin(0.7 * t), "fy_cg": 0.2, "fz_cg": -9.8 - math.cos(0.5 * t),
+                "sensors/gnss/tracking-limit": 3.0 if 20.0 <= t < 23.0 else 12.0}
+    navs = [Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=3, outages=((9.5, 12.5),))) for _ in range(2)]
+    for nav in navs:
+        nav.reset(0.0, truth(0))
+    a, b = navs
+    fixes, marked = 0, NAV_LOGS.index("nav_fix")
+    for k in range(1, 1201):
+        m = truth(k)
+        v = [m[n] for n in Navigator.measures]
+        h, north, east = 850.0 + k * 0.1, 3.0 * k, -k
+        logs_a, meas_a = a.step_and_read(k / 40.0, v, h, north, east)
+        logs_b = b.step_vector(k / 40.0, v)
+        meas_b = b.solution_measures(v[0], v[1], v[2], h, north, east)
+        assert logs_a == pytest.approx(logs_b, rel=0, abs=0, nan_ok=True), k
+        assert meas_a == meas_b, k
+        fixes += (k - 1) % 4 == 0 and logs_a[marked] == 1.0
+    assert np.array_equal(a.ekf.state.x, b.ekf.state.x) and np.array_equal(a.ekf.P, b.ekf.P)
+    assert a.ekf.nis == b.ekf.nis and a._due == b._due
+    # the first step is the reset's instant, so the fixes fall at 1.025 ... 29.025 s: none in the outage or
+    # from three satellites
+    assert fixes == 29 - 3 - 3
 
 
 @pytest.mark.parametrize("copy", ["pickle", "deepcopy"])

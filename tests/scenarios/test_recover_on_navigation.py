@@ -80,11 +80,15 @@ class _VectorProbe(_Probe):
         return self.step(t, dict(zip(self.measures, v)))["cmd"], v[0]
 
 
+@pytest.mark.parametrize("rate_hz", [20.0, 40.0])
 @pytest.mark.parametrize("probe", [_Probe, _VectorProbe])
-def test_at_every_law_step_the_law_reads_the_solution_of_that_step(probe):
+def test_at_every_law_step_the_law_reads_the_solution_of_that_step(probe, rate_hz):
     """OnNavigation's step on sequences (what a Simulation calls) and on dicts give the law the solution
     at the step it runs (its position, attitude, the compensated gyros), whether the law steps on dicts
-    or on sequences, and the same outputs, the navigator's logs after the law's."""
+    or on sequences, at every other navigator step or at every one (then the navigator's step and the
+    read are one compiled call), and the same outputs, the navigator's logs after the law's."""
+    probe = type(probe.__name__, (probe,), {"rate_hz": rate_hz})
+    every = int(40.0 / rate_hz)
     def truth(k):
         return _truth(phi=0.2 * math.sin(k / 10.0), **{"sensors/imu/gyro-x-rad_sec": 0.02 * math.cos(k / 10.0)})
 
@@ -98,16 +102,16 @@ def test_at_every_law_step_the_law_reads_the_solution_of_that_step(probe):
             m = truth(k)
             out = w.step_vector(k / 40.0, [m[n] for n in w.measures]) if vector else w.step(k / 40.0, m)
             outs.append(tuple(out) if vector else tuple(out[n] for n in w.commands + w.logs))
-            if k % 2 == 1:                          # the law stepped here (at 20 Hz)
+            if (k - 1) % every == 0:                # the law stepped here
                 seen, st = w.law.seen[-1], nav.ekf.state
                 assert seen["lat"] == st.lat and seen["phi"] == st.euler[0], k
                 assert seen["psi"] == pytest.approx(st.euler[2] % (2 * math.pi), abs=1e-15)
                 assert seen["vcas"] == m["vcas"]
-        assert len(w.law.seen) == 41 and len(outs[-1]) == len(w.commands) + len(w.logs)
+        assert len(w.law.seen) == 1 + 80 // every and len(outs[-1]) == len(w.commands) + len(w.logs)
         flown.append(outs)
     assert np.array_equal(np.array(flown[0]), np.array(flown[1]), equal_nan=True)
-    if probe is _VectorProbe:
-        assert w._law_vector and flown[0][-2][0] == w.law.seen[-1]["phi"]
+    if issubclass(probe, _VectorProbe):
+        assert w._law_vector and flown[0][-1][0] == w.law.seen[-1]["phi"]       # held between law steps
 
 
 def test_the_autopilot_flies_the_profile_on_a_tactical_ins():

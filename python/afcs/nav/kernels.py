@@ -1082,11 +1082,32 @@ def onboard_batch(buf, ints, z, queue, start):
                                     queue[j + 5])
         if code < 0:
             return i, code, 0
+    return n, code, next_due(ints)
+
+
+@jit
+def next_due(ints):
+    """The count of the next step that owes a log or a fix, after the packed state's last step."""
     k, log_every, fix_every = ints[PK_K], ints[PK_LOG], ints[PK_FIX]
     due = k + log_every - (k - 1) % log_every
     if fix_every > 0:
         due = min(due, k + fix_every - (k - 1) % fix_every)
-    return n, code, due
+    return due
+
+
+@jit
+def onboard_step_read(buf, ints, z, lat_t, lon_t, h_t, vn, ve, vd, phi, theta, psi, tt, limit, w0, w1, w2, f0, f1,
+                      f2, h, north, east):
+    """One step of the onboard chain with nothing queued before it (:func:`onboard_interval`, what it owes
+    taken: a log, a fix of a receiver without latency), then :func:`solution_measures` of the solution it
+    leaves: a law reading the solution at every step. The truth (position, NED velocity, attitude, the
+    run's time, the satellites trackable, rate and specific force) as :func:`onboard_batch`'s due step
+    has it; `h`, `north`, `east` the truth's height above ground and position for the substitution.
+    ``(code, next due, measures)``; a negative code: nothing done (a block of draws ran out)."""
+    code = onboard_interval(buf, ints, z, lat_t, lon_t, h_t, vn, ve, vd, phi, theta, psi, tt, limit, w0, w1, w2,
+                            f0, f1, f2, True)
+    o, so = ints[_X], ints[_OUT]
+    return code, next_due(ints), solution_measures(buf[o:o + 11], buf[so:so + 6], lat_t, lon_t, h_t, h, north, east)
 
 
 @jit

@@ -439,6 +439,25 @@ class Navigator(Law):
         x, sensors = self.solution()
         return kernels.solution_measures(x, sensors, lat, lon, h_ell, h, north, east)
 
+    def step_and_read(self, t, v, h, north, east):
+        """:meth:`step_vector` at `t` on `v`, then :meth:`solution_measures` with the truth's `h`, `north`,
+        `east` (its latitude, longitude and ellipsoidal height are `v`'s): ``(logs, measures)``. In one
+        compiled call when nothing is queued and no delayed fix can be waiting (a law reading the
+        solution at every step)."""
+        if not self._fast or self._queue or self._latent or self._k < 1:
+            return self.step_vector(t, v), self.solution_measures(v[0], v[1], v[2], h, north, east)
+        tt = t - self.t0
+        limit = 0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else v[15]
+        code, due, out = kernels.onboard_step_read(self._buf, self._ints, self._z, *v[0:9], tt, limit, *v[9:15], h,
+                                                   north, east)
+        if code < 0:            # a block of draws ran out, nothing done: the queued way refills it
+            return self.step_vector(t, v), self.solution_measures(v[0], v[1], v[2], h, north, east)
+        self._k += 1
+        self._due = due
+        if code & 4:
+            self._outv = tuple(self._logv.tolist())
+        return self._outv, out
+
     def solution(self):
         """``(x, sensors)``: the solution array (:class:`afcs.nav.strapdown.NavState`'s ``x``) and the
         compensated gyros and accelerometers (6, body axes, rad/s then m/s^2) at the last step; views,
@@ -586,9 +605,14 @@ class OnNavigation(Law):
     def step_vector(self, t, v):
         """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the law's commands and
         logs then the navigator's logs out."""
-        nav = self.nav.step_vector(t, self._nav_values(v))
+        if self.every == 1:
+            truth = self._truth_values(v)
+            nav, s = self.nav.step_and_read(t, self._nav_values(v), *truth[3:])
+        else:
+            nav = self.nav.step_vector(t, self._nav_values(v))
+            s = None
         if self._k % self.every == 0 or self._last is None:
-            values = self._law_values(v, self.nav.solution_measures(*self._truth_values(v)))
+            values = self._law_values(v, s if s is not None else self.nav.solution_measures(*self._truth_values(v)))
             if self._law_vector:
                 self._last = tuple(self.law.step_vector(t, values))
             else:
