@@ -103,6 +103,16 @@ def test_bad_navigation_settings_are_refused():
         LooseSettings(position=0.0)
 
 
+def _weaving(t):
+    """A weaving, climbing, accelerating truth at `t` s, three satellites from 20 to 23 s."""
+    return {"lat": 0.9 + 1e-6 * t, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0 + 3.0 * t, "vn": -100.0 + t,
+            "ve": 5.0 * math.sin(0.3 * t), "vd": -3.0, "phi": 0.3 * math.sin(0.5 * t), "theta": 0.05,
+            "psi": 3.1 + 0.1 * math.sin(0.2 * t), "sensors/imu/gyro-x-rad_sec": 0.15 * math.cos(0.5 * t),
+            "sensors/imu/gyro-y-rad_sec": 0.02 * math.sin(t), "sensors/imu/gyro-z-rad_sec": 0.02,
+            "fx_cg": 0.5 * math.sin(0.7 * t), "fy_cg": 0.2, "fz_cg": -9.8 - math.cos(0.5 * t),
+            "sensors/gnss/tracking-limit": 3.0 if 20.0 <= t < 23.0 else 12.0}
+
+
 @pytest.mark.parametrize("lever_arm, latency, block", [((0.0, 0.0, 0.0), 0.0, None), ((12.0, -1.5, 2.0), 0.0, 4),
                                                        ((0.0, 0.0, 0.0), 0.3, None)])
 def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkeypatch):
@@ -117,13 +127,7 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkey
     if block is not None:
         monkeypatch.setattr(GnssReceiver, "BLOCK", block)
     def truth(k):
-        t = k / 50.0
-        return {"lat": 0.9 + 1e-6 * t, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0 + 3.0 * t, "vn": -100.0 + t,
-                "ve": 5.0 * math.sin(0.3 * t), "vd": -3.0, "phi": 0.3 * math.sin(0.5 * t), "theta": 0.05,
-                "psi": 3.1 + 0.1 * math.sin(0.2 * t), "sensors/imu/gyro-x-rad_sec": 0.15 * math.cos(0.5 * t),
-                "sensors/imu/gyro-y-rad_sec": 0.02 * math.sin(t), "sensors/imu/gyro-z-rad_sec": 0.02,
-                "fx_cg": 0.5 * math.sin(0.7 * t), "fy_cg": 0.2, "fz_cg": -9.8 - math.cos(0.5 * t),
-                "sensors/gnss/tracking-limit": 3.0 if 20.0 <= t < 23.0 else 12.0}
+        return _weaving(k / 50.0)
     navs = []
     for fast in (True, False):
         nav = Navigator(NavSettings(imu="consumer", imu_hz=50.0, lever_arm=lever_arm, seed=4, latency=latency,
@@ -165,13 +169,7 @@ def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch)
     monkeypatch.setattr(Imu, "BLOCK", 64)
 
     def truth(k):
-        t = k / 40.0
-        return {"lat": 0.9 + 1e-6 * t, "lon": 0.08 + 2e-6 * t, "h_ell": 900.0 + 3.0 * t, "vn": -100.0 + t,
-                "ve": 5.0 * math.sin(0.3 * t), "vd": -3.0, "phi": 0.3 * math.sin(0.5 * t), "theta": 0.05,
-                "psi": 3.1 + 0.1 * math.sin(0.2 * t), "sensors/imu/gyro-x-rad_sec": 0.15 * math.cos(0.5 * t),
-                "sensors/imu/gyro-y-rad_sec": 0.02 * math.sin(t), "sensors/imu/gyro-z-rad_sec": 0.02,
-                "fx_cg": 0.5 * math.sin(0.7 * t), "fy_cg": 0.2, "fz_cg": -9.8 - math.cos(0.5 * t),
-                "sensors/gnss/tracking-limit": 3.0 if 20.0 <= t < 23.0 else 12.0}
+        return _weaving(k / 40.0)
     navs = [Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=3, outages=((9.5, 12.5),))) for _ in range(2)]
     for nav in navs:
         nav.reset(0.0, truth(0))
