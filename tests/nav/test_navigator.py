@@ -113,16 +113,19 @@ def _weaving(t):
             "sensors/gnss/tracking-limit": 3.0 if 20.0 <= t < 23.0 else 12.0}
 
 
-@pytest.mark.parametrize("lever_arm, latency, block", [((0.0, 0.0, 0.0), 0.0, None), ((12.0, -1.5, 2.0), 0.0, 4),
-                                                       ((0.0, 0.0, 0.0), 0.3, None)])
-def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkeypatch):
+@pytest.mark.parametrize("lever_arm, latency, block, log_hz", [((0.0, 0.0, 0.0), 0.0, None, 10.0),
+                                                               ((12.0, -1.5, 2.0), 0.0, 4, 10.0),
+                                                               ((0.0, 0.0, 0.0), 0.3, None, 10.0),
+                                                               ((0.0, 0.0, 0.0), 0.0, 4, 3.0)])
+def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, log_hz, monkeypatch):
     """The Navigator's compiled chain (afcs.nav.kernels.onboard_interval: the IMU, the filter's prediction and
     its covariance, queued from step to step and run when a step owes a log or a fix or the solution is read;
     the fixes of a receiver without latency drawn and taken inside it, onboard_fix_drawn; onboard_fix,
     onboard_log_packed) flies what the documented modules do step by step (Imu.sample, GnssReceiver.measure,
     then LooseEKF.predict and update): a weaving, climbing, accelerating truth with fixes at 1 Hz (delivered
     late with a latency), an outage and a stretch with three satellites, a consumer IMU (scale, cross-axis,
-    quantisation) at a lever arm, over 30 s, the receiver's draws in blocks of 4 fixes or its own; the same
+    quantisation) at a lever arm, over 30 s, the receiver's draws in blocks of 4 fixes or its own, the logs at
+    10 Hz or at 3 Hz (most fixes between two logs); the same
     logs at every step, and the same solution, covariance, biases, NIS and sensors wherever they are read."""
     if block is not None:
         monkeypatch.setattr(GnssReceiver, "BLOCK", block)
@@ -131,7 +134,7 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkey
     navs = []
     for fast in (True, False):
         nav = Navigator(NavSettings(imu="consumer", imu_hz=50.0, lever_arm=lever_arm, seed=4, latency=latency,
-                                    outages=((11.5, 14.5),)))
+                                    outages=((11.5, 14.5),), log_hz=log_hz))
         nav.reset(0.0, truth(0))
         nav._fast = fast
         navs.append(nav)
@@ -140,7 +143,7 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkey
     for k in range(1, 1502):
         outs = [nav.step(k / 50.0, truth(k)) for nav in navs]
         assert outs[0] == pytest.approx(outs[1], rel=1e-9, abs=1e-12, nan_ok=True), k
-        fixes += (k - 1) % 5 == 0 and outs[0]["nav_fix"] == 1.0          # a log marks the fixes since the last
+        fixes += (k - 1) % a._log_every == 0 and outs[0]["nav_fix"] == 1.0     # a log marks the fixes since the last
         if k % 37 == 0:
             # read between the steps that owe something: the queue runs first
             worst = max(worst, np.abs(a.rates - b.rates).max(), np.abs(a.specific_force - b.specific_force).max())
@@ -155,22 +158,26 @@ def test_the_compiled_step_is_the_modules_step(lever_arm, latency, block, monkey
     assert np.array_equal(a.imu.states, b.imu.states)
     # it flew: the fixes moved the solution and the biases; none came in the outage or from three satellites
     assert np.abs(a.ekf.gyro_bias).max() > 1e-4
-    assert fixes == 30 - 3 - 3 - (1 if latency else 0)       # the last one delivered after the run
+    # the last fix (at the last step, 30 s) is logged only when that step logs and it is not delivered late
+    assert fixes == 30 - 3 - 3 - (0 if not latency and 1500 % a._log_every == 0 else 1)
 
 
-def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch):
+@pytest.mark.parametrize("log_hz", [10.0, 3.0])
+def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch, log_hz):
     """Navigator.step_and_read (the step and the solution's substitution in one compiled call, for a law
     reading the solution at every step) gives what step_vector then solution_measures give, step by step:
     the logs, the substituted measures, the solution and covariance, through fixes, an outage, three
-    satellites, and the receiver's and the IMU's blocks of draws running out (4 fixes, 64 intervals)."""
+    satellites, and the receiver's and the IMU's blocks of draws running out (4 fixes, 63 intervals), with
+    the logs at 10 Hz or at 3 Hz (every 13 steps: most fixes fall on steps that do not log)."""
     from afcs.nav.imu import Imu
 
     monkeypatch.setattr(GnssReceiver, "BLOCK", 4)
-    monkeypatch.setattr(Imu, "BLOCK", 64)
+    monkeypatch.setattr(Imu, "BLOCK", 63)
 
     def truth(k):
         return _weaving(k / 40.0)
-    navs = [Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=3, outages=((9.5, 12.5),))) for _ in range(2)]
+    navs = [Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=3, outages=((9.5, 12.5),), log_hz=log_hz))
+            for _ in range(2)]
     for nav in navs:
         nav.reset(0.0, truth(0))
     a, b = navs
@@ -184,7 +191,8 @@ def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch)
         meas_b = b.solution_measures(v[0], v[1], v[2], h, north, east)
         assert logs_a == pytest.approx(logs_b, rel=0, abs=0, nan_ok=True), k
         assert meas_a == meas_b, k
-        fixes += (k - 1) % 4 == 0 and logs_a[marked] == 1.0
+        every = a._log_every
+        fixes += (k - 1) % every == 0 and logs_a[marked] == 1.0
     assert np.array_equal(a.ekf.state.x, b.ekf.state.x) and np.array_equal(a.ekf.P, b.ekf.P)
     assert a.ekf.nis == b.ekf.nis and a._due == b._due
     # the first step is the reset's instant, so the fixes fall at 1.025 ... 29.025 s: none in the outage or

@@ -114,6 +114,68 @@ def test_at_every_law_step_the_law_reads_the_solution_of_that_step(probe, rate_h
         assert w._law_vector and flown[0][-1][0] == w.law.seen[-1]["phi"]       # held between law steps
 
 
+class _Everything(_Probe):
+    """A probe measuring everything the solution replaces, at the navigator's rate."""
+
+    rate_hz = 40.0
+    measures = (*NAV_REPLACES, "vcas")
+
+
+def test_what_the_law_reads_is_the_solution_by_the_formulas_and_a_pickled_wrapper_flies_on():
+    """Every measurement the solution replaces, at every law step, against the formulas written out here
+    from the navigator's state, compensated gyros and accelerometers (north and east of the truth's moved
+    by the solution's position error, heights moved by its height error, ENU velocity to NED, Euler
+    angles); and an OnNavigation pickled mid-flight steps on as the original."""
+    import pickle
+
+    from afcs.nav.frames import radii
+
+    def truth(k):
+        return _truth(phi=0.2 * math.sin(k / 10.0), ve=100.0 + k / 10.0, vd=-2.0,
+                      **{"sensors/imu/gyro-x-rad_sec": 0.02 * math.cos(k / 10.0), "x": 120.0 + k, "y": -40.0 + k,
+                         "z": -900.0, "hdot": 2.0, "vground": 100.0})
+
+    nav = Navigator(NavSettings(imu_hz=40.0, seed=4))
+    w = OnNavigation(_Everything(), nav)
+    w.reset(0.0, truth(0))
+    twin = None
+    for k in range(1, 121):
+        m = truth(k)
+        out = w.step_vector(k / 40.0, [m[n] for n in w.measures])
+        if twin is not None:
+            assert np.array_equal(np.array(out), np.array(twin.step_vector(k / 40.0, [m[n] for n in w.measures])),
+                                  equal_nan=True), k
+        seen, st = w.law.seen[-1], nav.ekf.state
+        v, (roll, pitch, yaw) = st.v, st.euler
+        mm, nn = radii(m["lat"])
+        h = m["h"] + st.h - m["h_ell"]
+        want = {"lat": st.lat, "lon": st.lon, "x": m["x"] + (st.lat - m["lat"]) * (mm + m["h_ell"]),
+                "y": m["y"] + (st.lon - m["lon"]) * (nn + m["h_ell"]) * math.cos(m["lat"]), "z": -h, "h": h,
+                "vn": v[1], "ve": v[0], "vd": -v[2], "hdot": v[2], "vground": math.hypot(v[0], v[1]),
+                "phi": roll, "theta": pitch, "psi": yaw % (2 * math.pi), "p": nav.rates[0], "q": nav.rates[1],
+                "r": nav.rates[2], "fx_cg": nav.specific_force[0], "fy_cg": nav.specific_force[1],
+                "fz_cg": nav.specific_force[2], "vcas": m["vcas"]}
+        assert set(want) == set(seen)
+        for name, value in want.items():
+            assert seen[name] == pytest.approx(value, rel=1e-12, abs=1e-9), (k, name)
+        if k == 60:
+            twin = pickle.loads(pickle.dumps(w))
+    assert twin.nav.ekf.state.lat == nav.ekf.state.lat
+
+
+def test_the_bench_flight_flown_on_the_ins_wraps_the_autopilot():
+    """ins.profile_simulation's two flights with a navigator (afcs bench --nav): beside the autopilot, a
+    Navigator of its own; flown on it, the autopilot inside OnNavigation and no other Navigator."""
+    from afcs.laws.transport import Autopilot, YawDamper
+    from afcs.scenarios.ins import profile_simulation
+
+    beside = [law for law, *_ in profile_simulation(NavSettings(), 10.0)._laws]
+    flown = [law for law, *_ in profile_simulation(NavSettings(), 10.0, flown=True)._laws]
+    assert [type(x) for x in beside] == [YawDamper, Autopilot, Navigator]
+    assert [type(x) for x in flown] == [YawDamper, OnNavigation]
+    assert isinstance(flown[1].law, Autopilot) and isinstance(flown[1].nav, Navigator)
+
+
 def test_the_autopilot_flies_the_profile_on_a_tactical_ins():
     sc = get_scenario("recover-nominal")
     p = {x.name: x.default for x in sc.parameters}

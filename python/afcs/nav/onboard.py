@@ -292,7 +292,7 @@ class Navigator(Law):
         # packed state (the rows it would have drawn itself, block by block)
         inline = self.gnss is not None and not self._latent
         a = self.gnss.accuracy if self.gnss is not None else None
-        self._gz = np.zeros((GnssReceiver.BLOCK if inline else 0, 6))
+        self._gz = np.zeros((self.gnss.BLOCK if inline else 0, 6))
         self._scal = np.array([float(ins.hold_height) if hold else 0.0, ekf.covariance_dt, 1.0 / s.imu_hz,
                                self._fixed, self._nis, *((a.horizontal, a.vertical, a.velocity) if a else (0.0,) * 3),
                                ekf.nis])
@@ -392,8 +392,7 @@ class Navigator(Law):
         tt = t - self.t0
         q += v[0:9]
         q.append(tt)
-        # the satellites a fix may use: none in an outage
-        q.append(0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else v[15])
+        q.append(self._satellites(tt, v))
         code = self._run_queue()
         if code & 4:
             self._outv = tuple(self._logv.tolist())
@@ -415,11 +414,9 @@ class Navigator(Law):
                 # the receiver's next block, in place: the sequence its own measure draws
                 self.gnss.rng.standard_normal(out=self._gz)
                 self._ints[kernels.PK_GZ] = 0
-            i, code, self._due = kernels.onboard_batch(self._buf, self._ints, self._z, queue, i)
+            i, code, due = kernels.onboard_batch(self._buf, self._ints, self._z, queue, i)
             if code >= 0:
-                if self._latent:
-                    # a delayed fix may be waiting: every step looks
-                    self._due = self._k + 1
+                self._set_due(due)
                 return code
 
     def solution_measures(self, lat, lon, h_ell, h, north, east):
@@ -429,11 +426,10 @@ class Navigator(Law):
         if self._fast and self._queue:
             queue = np.array(self._queue)
             self._queue = []
-            i, code, self._due, out = kernels.onboard_read(self._buf, self._ints, self._z, queue, lat, lon, h_ell,
-                                                           h, north, east)
+            i, code, due, out = kernels.onboard_read(self._buf, self._ints, self._z, queue, lat, lon, h_ell, h, north,
+                                                     east)
             if code >= 0:
-                if self._latent:
-                    self._due = self._k + 1
+                self._set_due(due)
                 return out
             self._run_queue(queue, i, code)
         x, sensors = self.solution()
@@ -447,16 +443,27 @@ class Navigator(Law):
         if not self._fast or self._queue or self._latent or self._k < 1:
             return self.step_vector(t, v), self.solution_measures(v[0], v[1], v[2], h, north, east)
         tt = t - self.t0
-        limit = 0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else v[15]
-        code, due, out = kernels.onboard_step_read(self._buf, self._ints, self._z, *v[0:9], tt, limit, *v[9:15], h,
-                                                   north, east)
+        code, due, out = kernels.onboard_step_read(self._buf, self._ints, self._z, *v[0:9], tt,
+                                                   self._satellites(tt, v), *v[9:15], h, north, east)
         if code < 0:            # a block of draws ran out, nothing done: the queued way refills it
             return self.step_vector(t, v), self.solution_measures(v[0], v[1], v[2], h, north, east)
         self._k += 1
         self._due = due
         if code & 4:
             self._outv = tuple(self._logv.tolist())
+        elif code & 3:          # owed something the call did not take (none does without a latency)
+            self._owed(tt, v, code)
         return self._outv, out
+
+    def _satellites(self, tt, v):
+        """The satellites a fix at the run's time `tt` may use, from the step's measurements `v`: none in an
+        outage."""
+        return 0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else v[15]
+
+    def _set_due(self, due):
+        """The next step that owes something: `due`, or the next step whatever it is when a delayed fix may
+        be waiting (every step looks)."""
+        self._due = self._k + 1 if self._latent else due
 
     def solution(self):
         """``(x, sensors)``: the solution array (:class:`afcs.nav.strapdown.NavState`'s ``x``) and the
@@ -500,7 +507,6 @@ class Navigator(Law):
                                               *gnss.noise_variances(lat, h))
                     if math.isnan(nis):
                         ekf._at(fix.t)        # raises: the fix is older than the history kept
-                    ekf.nis = nis
                 else:
                     ekf.update(fix, gnss.measurement_noise(lat, h))
                 fixed = True
@@ -569,19 +575,30 @@ class OnNavigation(Law):
         self.measures = tuple(dict.fromkeys((*own, *navigator.measures, "h")))
         self.commands = law.commands
         self.logs = tuple(law.logs) + tuple(navigator.logs)
+        self._outputs = tuple(law.commands) + tuple(law.logs)
+        self._generate()
+
+    def _generate(self):
+        """The functions picking the navigator's measurements, the truth the substitution needs (a position
+        not measured: 0, unused) and the law's measurements, each from the solution's values (s) or the
+        measured ones (v): generated once (and again after a pickle, which cannot carry them)."""
         at = {n: i for i, n in enumerate(self.measures)}
-        self._nav_values = itemgetter(*[at[n] for n in navigator.measures])
-        # the truth the substitution needs (a position not measured: 0, unused), and the law's measurements,
-        # each from the solution's values (s) or the measured ones (v): generated once
+        self._nav_values = itemgetter(*[at[n] for n in self.nav.measures])
         truth = [f"v[{at[n]}]" if n in at else "0.0" for n in ("lat", "lon", "h_ell", "h", "x", "y")]
         self._truth_values = eval("lambda v: (" + ", ".join(truth) + ")")  # noqa: S307 (our own source)
         replaced = {n: j for j, n in enumerate(NAV_REPLACES)}
-        terms = [f"s[{replaced[n]}]" if n in replaced else f"v[{at[n]}]" for n in law.measures]
+        terms = [f"s[{replaced[n]}]" if n in replaced else f"v[{at[n]}]" for n in self.law.measures]
         self._law_values = eval("lambda v, s: [" + ", ".join(terms) + "]")  # noqa: S307 (our own source)
-        from ..sim.simulation import _vector_step
 
-        self._law_vector = _vector_step(law)
-        self._outputs = tuple(law.commands) + tuple(law.logs)
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        for name in ("_nav_values", "_truth_values", "_law_values"):
+            state.pop(name, None)
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        self._generate()
 
     @property
     def events(self):
@@ -593,6 +610,11 @@ class OnNavigation(Law):
         return dict(zip(self.law.measures, self._law_values(v, self.nav.solution_measures(*self._truth_values(v)))))
 
     def reset(self, t0, m):
+        from ..sim.simulation import _vector_step
+
+        # the law's step on sequences while its step is the one that step stands for (decided here, where
+        # a Simulation decides it: a step patched after the wrapper was made is obeyed)
+        self._law_vector = _vector_step(self.law)
         self.nav.reset(t0, m)
         self._k = 0
         self._last = None
