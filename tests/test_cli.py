@@ -210,7 +210,8 @@ def test_bench_nav_json():
         assert r["steps"] == 5 * int(r["imu_hz"]) + 1 and 0 < r["navigator_wall_s"]
         assert r["plain_step_us"] > 0 and r["log_step_us"] > 0
         # the autopilot flown on the solution: its share measured as the Navigator's beside it
-        assert math.isfinite(r["flown_share"]) and -1.0 < r["flown_share_p10"] <= r["flown_share"] <= r["flown_share_p90"]
+        assert math.isfinite(r["flown_share"])
+        assert -1.0 < r["flown_share_p10"] <= r["flown_share"] <= r["flown_share_p90"]
 
 
 def test_check_trim_linearize_json(capsys):

@@ -489,6 +489,7 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
     # imports, the model's compilation and the chain's compiled code loaded from numba's cache: once a
     # process, not a run's cost
     fly_profile(NavSettings(imu_hz=loop_rates[0]), 1.0)
+    profile_simulation(NavSettings(imu_hz=loop_rates[0]), 1.0, flown=True).run(1.0, record_hz=RECORD_HZ)
     for hz in loop_rates:
         row = {"imu_hz": hz, "simulated_s": seconds, **_paired_flights(
             lambda nav: profile_simulation(nav, seconds), NavSettings(imu_hz=hz), seconds, RECORD_HZ)}

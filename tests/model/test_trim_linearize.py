@@ -218,14 +218,20 @@ def test_a_channel_off_until_engaged_is_left_out_and_its_switch_is_no_parameter(
 
 
 def test_linearize_stays_the_function_whichever_import_comes_first():
-    """``afcs.model.linearize`` is the function even after its module was imported by its own name
-    first (a module called linearize bound its name on the package then, and a later ``from afcs.model
-    import linearize`` got the module: a scenario failed depending on what ran before it)."""
+    """``afcs.model.linearize`` (and the other names the package exports on first use) is the function even
+    after every submodule was imported by its own name first: a submodule called like one of them binds
+    its name on the package then, and a later ``from afcs.model import linearize`` got the module (a
+    scenario failed depending on what ran before it). In a fresh interpreter."""
     import subprocess
     import sys
 
-    code = ("from afcs.model.linear import linearize as direct\n"
-            "from afcs.model import linearize\n"
-            "assert callable(linearize) and linearize is direct, linearize\n")
+    code = ("import importlib, pkgutil, types\n"
+            "import afcs.model as m\n"
+            "for sub in pkgutil.iter_modules(m.__path__):\n"
+            "    importlib.import_module('afcs.model.' + sub.name)\n"
+            "from afcs.model import Mode, linearize, modes\n"
+            "from afcs.model import linear\n"
+            "for name, obj in (('Mode', Mode), ('linearize', linearize), ('modes', modes)):\n"
+            "    assert not isinstance(obj, types.ModuleType) and obj is getattr(linear, name), (name, obj)\n")
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr

@@ -14,8 +14,8 @@ DEG = math.pi / 180.0
 
 
 def _threshold(metric):
-    """The threshold of the RECOVER criterion on `metric`."""
-    return next(c.threshold for phase in RECOVER_CRITERIA.values() for c in phase if c.metric == metric)
+    """The threshold of the RECOVER criterion on `metric` (a KeyError naming it if there is none)."""
+    return {c.metric: c.threshold for phase in RECOVER_CRITERIA.values() for c in phase}[metric]
 
 
 #: Tolerances that normalise the reward terms: the RECOVER criteria of the recovery and
@@ -88,17 +88,18 @@ class B747RecoverEnv(AfcsEnv):
     failures = (
         FailureMode("rudder-runaway", (("failures/rudder-upper/runaway",), ("failures/rudder-lower/runaway",)),
                     (-1.0, 1.0), "a rudder runs to its limit, either way", values=(-1.0, 1.0)),
-        FailureMode("stabiliser-runaway", (("failures/stabilizer/runaway",),), (-1.0, 1.0),
+        FailureMode("stabiliser-runaway", (_channels("stabiliser-runaway"),), (-1.0, 1.0),
                     "the stabiliser runs at its trim rate to a limit, either way", values=(-1.0, 1.0)),
         FailureMode("elevator-jam", (_channels("elevator-jam"),), (1.0, 1.0), "all four elevator segments jam",
                     values=(1.0,)),
         FailureMode("aileron-stuck", (_channels("aileron-stuck"),), (1.0, 1.0),
                     "left inboard and outboard ailerons stuck", values=(1.0,)),
-        FailureMode("vertical-tail-loss", (("failures/vertical-tail/lost",),), (0.2, 1.0),
+        FailureMode("vertical-tail-loss", (_channels("vertical-tail-loss"),), (0.2, 1.0),
                     "a fraction of the fin and rudders lost"),
         FailureMode("engine-separation", tuple((f"failures/engine[{n}]/separated",) for n in range(1, 5)),
                     (1.0, 1.0), "one engine and its pylon leave", values=(1.0,)),
-        FailureMode("flight1862", (_channels("flight1862"),), (1.0, 1.0), "Flight 1862: engines 3 and 4, hydraulics 3 and 4, right-wing damage", values=(1.0,)),
+        FailureMode("flight1862", (_channels("flight1862"),), (1.0, 1.0),
+                    "Flight 1862: engines 3 and 4, hydraulics 3 and 4, right-wing damage", values=(1.0,)),
     )
     vehicle = "B747RECOVER"
     failure_time = (5.0, 15.0)

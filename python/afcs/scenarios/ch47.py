@@ -107,7 +107,6 @@ def moving_average(t, x, width):
     return (integral(hi) - integral(lo)) / np.maximum(hi - lo, 1e-12)
 
 
-
 def slung_trim(slings, speed, altitude, load_kg):
     """The coupled trim of the CH-47 with the container hanging from `slings`
     (:func:`afcs.model.slings.suspension`): a hover below 0.5 m/s, else level flight at `speed`
@@ -140,6 +139,7 @@ def trim_pilot(tr, speed):
     return PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
                      "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
                      "theta": tr.state["theta"], "speed": speed, "heading": tr.state["psi"], "height": tr.state["h"]})
+
 
 class CableFailureScenario(Scenario):
     """Front-hook failure of the CH-47 with an underslung container (ch. 6 section 4)."""
@@ -406,4 +406,5 @@ def _as_sim(res, vehicle, dt, events=()):
     return SimResult(res.timeseries, res.reason, t_end, [e for e in events if e.t <= t_end], vehicle, dt)
 
 
-__all__ = ["ADS33_LIMITS", "CableFailureScenario", "ads33_level", "dash_settling", "moving_average"]
+__all__ = ["ADS33_LIMITS", "AFTER", "CableFailureScenario", "ads33_level", "dash_settling", "moving_average",
+           "slung_pair", "slung_trim", "trim_pilot"]

@@ -663,4 +663,4 @@ def _make(name, failure):
 RECOVER_SCENARIOS = [_make("nominal", None)] + [_make(k, k) for k in FAILURES]
 
 __all__ = ["FAILURES", "RECOVER_SCENARIOS", "RecoverScenario", "approach_path", "empty_weight", "loading",
-           "transient_metrics"]
+           "profile_plan", "start_commands", "start_trim", "transient_metrics"]
