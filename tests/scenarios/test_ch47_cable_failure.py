@@ -220,19 +220,16 @@ def test_afcs_holds_a_trimmed_flight_with_the_stick_fixed():
     """Attitude and airspeed hold through the DASH, rate damping through the ILCA: 35 s at 50 kt."""
     import math
 
-    from afcs.laws.helicopter import PIDPilot
     from afcs.model import load, trim
     from afcs.model.trim import Condition
+    from afcs.scenarios.ch47 import trim_pilot
     from afcs.sim import Event, Simulation
 
     kt = 1852.0 / 3600.0
     r = trim(load("CH47"), Condition(airspeed=50 * kt, altitude=300.0))
     sim = Simulation("CH47", dt=1.0 / 400.0)
     sim.set_trim(r)
-    u = r.inputs
-    pilot = PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
-                      "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
-                      "theta": r.state["theta"], "speed": 50 * kt, "heading": r.state["psi"], "height": r.state["h"]})
+    pilot = trim_pilot(r, 50 * kt)
     sim.add_law(pilot)
     # switched on at the start (the DASH settles with the pilot flying), handed over at 25 s
     sim.add_event(Event(0.0, {"fcs/ch47/afcs-engage": 1.0}))

@@ -227,14 +227,11 @@ def test_a_run_in_uneven_pieces_is_the_run_in_one_go_bit_for_bit(hover):
     the rest of 160 steps, then the last instant alone, give the samples, laws and release of one run."""
     import pandas as pd
 
-    from afcs.laws.helicopter import PIDPilot
+    from afcs.scenarios.ch47 import trim_pilot
 
     def flown():
         pair = _pair(hover, 2000.0)
-        u, s = hover.inputs, hover.state
-        pair.add_law(PIDPilot({"collective": u["fcs/ch47/collective-cm"], "longitudinal": u["fcs/ch47/longitudinal-cm"],
-                               "lateral": u["fcs/ch47/lateral-cm"], "pedal": u["fcs/ch47/pedal-cm"],
-                               "theta": s["theta"], "speed": 0.0, "heading": s["psi"], "height": s["h"]}))
+        pair.add_law(trim_pilot(hover, 0.0))
         return pair
 
     events = [(0.1025, lambda p: p.release("hook1"))]       # between two pilot steps, inside a piece
