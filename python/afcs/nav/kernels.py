@@ -18,7 +18,9 @@ runs the intervals queued since the last call, with the fixes of a receiver
 without latency drawn and taken inside (:func:`onboard_fix_drawn`; the
 receiver's own :meth:`~afcs.nav.gnss.GnssReceiver.measure` forms its fixes by
 the same :func:`fix_drawn`), :func:`onboard_fix` a delayed fix and
-:func:`onboard_log_packed` the diagnostics.
+:func:`onboard_log_packed` the diagnostics. For a law flying on the solution,
+:func:`onboard_read` runs the queue and :func:`solution_measures` in one
+call, and :func:`onboard_step_read` a step and the read.
 
 A solution is an 11-array ``x = (lat, lon, h, ve, vn, vu, qw, qx, qy, qz, t)``
 (rad, rad, m, ENU m/s, ``q_b^l`` scalar first, s), updated in place, as the
