@@ -472,6 +472,18 @@ def ekf_predict(x, prev, has_prev, coning, hold, hold_h, gb, ab, acc, hist, ring
 
 
 @jit
+def _add_row_products(a, b, rows, inner, cols, out):
+    """``out[:rows, :cols] += a[:rows, :inner] @ b[:inner, :cols]``, in place, row by row (row i gathers rows k
+    of `b`, an order the compiler can vectorise), skipping the zeros of `a`."""
+    for i in range(rows):
+        for k in range(inner):
+            c = a[i, k]
+            if c != 0.0:
+                for j in range(cols):
+                    out[i, j] += c * b[k, j]
+
+
+@jit
 def transition(x, acc, hold, taus):
     """``Phi = I + F T + (F T)^2 / 2`` over the summed interval ``T = acc[0]`` (the mean l-frame force)."""
     T = acc[0]
@@ -482,15 +494,10 @@ def transition(x, acc, hold, taus):
     FT = F
     FT *= T
     # Phi = I + F T + (F T)^2 / 2, the square on F's structure: its sensor-error rows (9-14) are diagonal,
-    # and most of its other entries are zero. The products run along rows (row i of the square gathers
-    # rows k of F T), an order the compiler can vectorise
+    # and most of its other entries are zero
     phi = np.zeros((15, 15))
+    _add_row_products(FT, FT, 9, 9, 15, phi)
     for i in range(9):
-        for k in range(9):
-            a = FT[i, k]
-            if a != 0.0:
-                for j in range(15):
-                    phi[i, j] += a * FT[k, j]
         for j in range(9, 15):
             phi[i, j] += FT[i, j] * FT[j, j]
     for i in range(9, 15):
@@ -513,22 +520,13 @@ def propagated(P, phi, qd):
     for i in range(15):
         P[i, i] += 0.5 * qd[i]
     M = np.zeros((9, 15))                   # rows 0-8 of Phi (P + Qd / 2)
-    for i in range(9):
-        for k in range(15):
-            a = phi[i, k]
-            if a != 0.0:
-                for j in range(15):
-                    M[i, j] += a * P[k, j]
+    _add_row_products(phi, P, 9, 15, 15, M)
     pt = np.empty((15, 9))                  # rows 0-8 of Phi, transposed
     for k in range(15):
         for j in range(9):
             pt[k, j] = phi[j, k]
     top = np.zeros((9, 9))                  # M Phi[0:9]^T
-    for i in range(9):
-        for k in range(15):
-            a = M[i, k]
-            for j in range(9):
-                top[i, j] += a * pt[k, j]
+    _add_row_products(M, pt, 9, 15, 9, top)
     for i in range(9, 15):
         for j in range(i, 15):
             P[i, j] = phi[i, i] * P[i, j] * phi[j, j]
@@ -632,12 +630,18 @@ def feedback(x, dx, hold):
 
 
 @jit
+def lon_difference(a, b):
+    """``a - b`` of two longitudes (rad), wrapped to -pi..pi."""
+    d = a - b
+    return d - 2.0 * math.pi * round(d / (2.0 * math.pi))
+
+
+@jit
 def nav_errors(x, truth, gb_est, ab_est, gb, ab):
     """The 15 error states of solution `x` against `truth` (both 11-arrays); bias errors true less estimated."""
     e = np.zeros(15)
     e[0] = x[0] - truth[0]
-    d = x[1] - truth[1]
-    e[1] = d - 2.0 * math.pi * round(d / (2.0 * math.pi))
+    e[1] = lon_difference(x[1], truth[1])
     e[2] = x[2] - truth[2]
     e[3:6] = x[3:6] - truth[3:6]
     e[6:9] = misalignment(dcm_from_quat(x[6:10]), dcm_from_quat(truth[6:10]))
@@ -997,8 +1001,7 @@ def fix_innovation(ins, lat, lon, h, ve, vn, vu):
     m/s, from the INS's position and velocity `ins` (6) at the fix's time."""
     z = np.empty(6)
     z[0] = ins[0] - lat
-    d = ins[1] - lon
-    z[1] = d - 2.0 * math.pi * round(d / (2.0 * math.pi))
+    z[1] = lon_difference(ins[1], lon)
     z[2] = ins[2] - h
     z[3], z[4], z[5] = ins[3] - ve, ins[4] - vn, ins[5] - vu
     return z
@@ -1098,6 +1101,13 @@ def next_due(ints):
 
 
 @jit
+def _packed_measures(buf, ints, lat, lon, h_ell, h, north, east):
+    """:func:`solution_measures` of the packed state's solution and compensated sensors."""
+    o, so = ints[_X], ints[_OUT]
+    return solution_measures(buf[o:o + 11], buf[so:so + 6], lat, lon, h_ell, h, north, east)
+
+
+@jit
 def onboard_step_read(buf, ints, z, lat_t, lon_t, h_t, vn, ve, vd, phi, theta, psi, tt, limit, w0, w1, w2, f0, f1,
                       f2, h, north, east):
     """One step of the onboard chain with nothing queued before it (:func:`onboard_interval`, what it owes
@@ -1108,8 +1118,7 @@ def onboard_step_read(buf, ints, z, lat_t, lon_t, h_t, vn, ve, vd, phi, theta, p
     ``(code, next due, measures)``; a negative code: nothing done (a block of draws ran out)."""
     code = onboard_interval(buf, ints, z, lat_t, lon_t, h_t, vn, ve, vd, phi, theta, psi, tt, limit, w0, w1, w2,
                             f0, f1, f2, True)
-    o, so = ints[_X], ints[_OUT]
-    return code, next_due(ints), solution_measures(buf[o:o + 11], buf[so:so + 6], lat_t, lon_t, h_t, h, north, east)
+    return code, next_due(ints), _packed_measures(buf, ints, lat_t, lon_t, h_t, h, north, east)
 
 
 @jit
@@ -1118,8 +1127,7 @@ def onboard_read(buf, ints, z, queue, lat, lon, h_ell, h, north, east):
     it leaves, with the truth's `lat` ... `east`: ``(steps done, code, next due, measures)``, the
     measures of a partial batch (a negative code) not to be used."""
     i, code, due = onboard_batch(buf, ints, z, queue, 0)
-    o, so = ints[_X], ints[_OUT]
-    return i, code, due, solution_measures(buf[o:o + 11], buf[so:so + 6], lat, lon, h_ell, h, north, east)
+    return i, code, due, _packed_measures(buf, ints, lat, lon, h_ell, h, north, east)
 
 
 @jit
@@ -1174,8 +1182,7 @@ def solution_measures(x, sensors, lat, lon, h_ell, h, north, east):
     (`north`, `east`, m) moved by the INS's errors."""
     hn = h + (x[2] - h_ell)
     m, n = radii(lat)
-    d = x[1] - lon
-    d -= 2.0 * math.pi * round(d / (2.0 * math.pi))
+    d = lon_difference(x[1], lon)
     roll, pitch, yaw = euler_from_dcm(dcm_from_quat(x[6:10]))
     ve, vn, vu = x[3], x[4], x[5]
     return (x[0], x[1], north + (x[0] - lat) * (m + h_ell), east + d * (n + h_ell) * math.cos(lat), -hn, hn,
