@@ -188,7 +188,7 @@ def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch,
         h, north, east = 850.0 + k * 0.1, 3.0 * k, -k
         logs_a, meas_a = a.step_and_read(k / 40.0, v, h, north, east)
         logs_b = b.step_vector(k / 40.0, v)
-        meas_b = b.solution_measures(v[0], v[1], v[2], h, north, east)
+        meas_b = b.solution_measures(m["lat"], m["lon"], m["h_ell"], h, north, east)
         assert logs_a == pytest.approx(logs_b, rel=0, abs=0, nan_ok=True), k
         assert meas_a == meas_b, k
         every = a._log_every
@@ -225,3 +225,42 @@ def test_a_copied_navigator_flies_on_as_the_original(copy):
         a, b = nav.step(k / 40.0, truth(k)), twin.step(k / 40.0, truth(k))
         assert list(a) == list(b) and np.array_equal(list(a.values()), list(b.values()), equal_nan=True), k
     assert np.array_equal(nav.ekf.state.x, twin.ekf.state.x) and np.array_equal(nav.ekf.P, twin.ekf.P)
+
+
+@pytest.mark.parametrize("imu_hz, flown", [(40.0, False), (120.0, True)])
+def test_brief_steps_fly_the_flight_full_reads_fly(imu_hz, flown):
+    """A Navigator beside the autopilot, and the autopilot flying on one at a third of its rate: the
+    Simulation reading only the rates and forces on the steps that merely queue an interval (brief) records
+    the flight it records reading every measurement at every step, bit for bit, logs and truth alike; and
+    those steps were brief."""
+    from afcs.laws.base import vector_step_of
+    from afcs.nav.onboard import OnNavigation
+    from afcs.scenarios.ins import RECORD_HZ, profile_simulation
+
+    runs, lengths = [], []
+    cls = OnNavigation if flown else Navigator
+    inner = cls.step_vector
+
+    @vector_step_of(cls.step, per_instance=flown)
+    def counted(self, t, v):
+        lengths[-1].append(len(v))
+        return inner(self, t, v)
+
+    for brief in (True, False):
+        sim = profile_simulation(NavSettings(imu_hz=imu_hz, seed=5), 12.0, flown=flown)
+        law = next(law for law, *_ in sim._laws if isinstance(law, cls))
+        if not brief:
+            law.brief_measures = 0          # read in full at every step
+        lengths.append([])
+        cls.step_vector = counted
+        try:
+            runs.append(sim.run(12.0, record_hz=RECORD_HZ).timeseries)
+        finally:
+            cls.step_vector = inner
+    assert runs[0].equals(runs[1]) and runs[0]["nav_err_n"].abs().max() > 0.0
+    n = int(round(12.0 * imu_hz)) + 1            # the steps at 0 ... 12 s, both ends taken
+    # brief: after the reset's instant, the steps between the 10 Hz logs (the 1 Hz fixes fall on logs); flown
+    # at 120 Hz, of those the two in three on which the autopilot does not run
+    plain = sum(1 for j in range(1, n) if j % int(round(imu_hz / 10.0)) and (not flown or j % 3))
+    assert len(lengths[0]) == len(lengths[1]) == n and lengths[1].count(6) == 0
+    assert lengths[0].count(6) == plain > n // 2

@@ -440,3 +440,51 @@ def test_a_merged_envelope_keeps_an_infinite_height_outside():
     r = list(row)
     r[index["h"]] = 0.1                     # below the touch height: GroundImpact's to look at
     assert not quiet(r)
+
+
+def test_a_brief_law_is_read_only_its_first_measurements_when_it_says_so():
+    """A law with brief_measures gets only that many of its first measurements on the steps after it set
+    ``brief`` (the values a full read gives at the same instant), the whole sequence on the others; through
+    sensors, or with a dict step, it is read in full every step."""
+    from afcs.laws.base import Law, vector_step_of
+    from afcs.scenarios.qballx4 import hover_simulation
+    from afcs.sim.sensors import SensorGroup, SensorSpec, SensorSuite
+
+    names = ("h", "phi", "vn", "p")
+
+    class Brief(Law):
+        rate_hz, measures, brief_measures = 100.0, names, 2
+
+        def reset(self, t0, m):
+            self.seen, self.brief = [], False
+
+        def step(self, t, m):
+            return dict(zip((), self.step_vector(t, [m[n] for n in self.measures])))
+
+        @vector_step_of(step)
+        def step_vector(self, t, v):
+            self.seen.append((t, list(v)))
+            self.brief = len(self.seen) % 3 != 0          # two brief steps, then a full one
+            return ()
+
+    class Full(Brief):
+        brief_measures = 0
+
+    class Dict(Brief):
+        def step(self, t, m):
+            self.seen.append((t, [m[n] for n in self.measures]))
+            self.brief = True
+            return {}
+
+    sim, _ = hover_simulation()
+    brief, full, as_dict, sensed = Brief(), Full(), Dict(), Brief()
+    for law in (brief, full, as_dict):
+        sim.add_law(law)
+    sim.add_law(sensed, sensors=SensorSuite([SensorGroup("exact", {n: SensorSpec() for n in names})]))
+    sim.run(0.5)
+    lengths = [len(v) for _, v in brief.seen]
+    assert len(lengths) == 51 and lengths == [4 if (i % 3 == 0) else 2 for i in range(51)]
+    assert all(tb == tf and vb == vf[:len(vb)] for (tb, vb), (tf, vf) in zip(brief.seen, full.seen))
+    assert {len(v) for _, v in full.seen} == {len(v) for _, v in as_dict.seen} == {len(v) for _, v in sensed.seen} \
+        == {4}
+    assert any(v[0] != full.seen[0][1][0] for _, v in full.seen), "the height never moved: nothing compared"

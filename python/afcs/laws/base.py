@@ -22,12 +22,23 @@ class Law:
         Signal names it writes, e.g. ``("pwm1", "pwm2", "pwm3", "pwm4")``.
     logs : tuple of str
         Extra values :meth:`step` returns for recording (references, errors).
+    brief_measures : int
+        For a law with a step on sequences (:func:`vector_step_of`) that needs only some of its
+        measurements on some steps: how many of the first :attr:`measures` it needs while its
+        :attr:`brief` is true (0, the default: all of them at every step). A Simulation reads only
+        those before such a step, and hands ``step_vector`` a shorter sequence; a caller that gives
+        the whole sequence anyway is not wrong, only slower.
+    brief : bool
+        Set by the law after each step: whether its next step needs only its first
+        :attr:`brief_measures` measurements.
     """
 
     rate_hz: float = 200.0
     measures: tuple = ()
     commands: tuple = ()
     logs: tuple = ()
+    brief_measures: int = 0
+    brief: bool = False
 
     def reset(self, t0, measurements):
         """Prepare for a run starting at `t0` (s) from `measurements` (SI)."""

@@ -191,6 +191,11 @@ class Navigator(Law):
     :meth:`flush`): the same arithmetic on the same samples as one interval
     a step.
 
+    A step that only queues its interval needs only the rates and forces,
+    the first six of :attr:`measures`: :attr:`brief` says whether the next
+    step is one, and a Simulation then reads only those
+    (:attr:`afcs.laws.Law.brief_measures`).
+
     Parameters
     ----------
     settings : NavSettings, optional
@@ -198,10 +203,12 @@ class Navigator(Law):
         The run's length, s: outages must lie inside it.
     """
 
-    measures = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi", *GYRO_OUTPUTS,
-                "fx_cg", "fy_cg", "fz_cg", TRACKING_LIMIT)
+    # the rates and forces first: a step that only queues its interval reads those six (brief_measures)
+    measures = (*GYRO_OUTPUTS, "fx_cg", "fy_cg", "fz_cg", "lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta",
+                "psi", TRACKING_LIMIT)
     commands = ()
     logs = NAV_LOGS
+    brief_measures = 6
 
     def __init__(self, settings=None, duration=None):
         self.s = settings or NavSettings()
@@ -257,6 +264,7 @@ class Navigator(Law):
                 self.gnss = GnssReceiver(s.gnss, s.gnss_hz, latency=s.latency, outages=s.outages, seed=s.seed)
             self._ekf = (LooseUKF if s.estimator == "ukf" else LooseEKF)(start, s.imu, s.filter)
         self._k = 0
+        self.brief = False
         # the truth's rate and force at the interval's end (row 0) and start (row 1)
         self._wf = np.zeros((2, 6))
         self._wf[0] = [m[k] for k in _WF]
@@ -356,7 +364,7 @@ class Navigator(Law):
         wf = self._wf
         if self._k > 0:
             wf[1] = wf[0]
-            wf[0] = v[9:15]
+            wf[0] = v[0:6]
             m = kernels.interval_mean(wf, self._k == 1)
             dth, dv = self._imu.sample(m[0:3], m[3:6])
             self._inc[0:3], self._inc[3:6] = dth, dv
@@ -385,15 +393,18 @@ class Navigator(Law):
         # something (a log, a fix) or the solution is read (flush): the same arithmetic on the same
         # samples, in one call for several intervals
         q = self._queue
-        q += v[9:15]
-        self._k += 1
-        if self._k < self._due:
+        q += v[0:6]
+        k = self._k = self._k + 1
+        if k < self._due:
+            # whether the next step only queues too: then it reads only the rates and forces
+            self.brief = k + 1 < self._due
             return self._outv
         tt = t - self.t0
-        q += v[0:9]
+        q += v[6:15]
         q.append(tt)
         q.append(self._satellites(tt, v))
         code = self._run_queue()
+        self.brief = self._k + 1 < self._due
         if code & 4:
             self._outv = tuple(self._logv.tolist())
             return self._outv
@@ -441,14 +452,15 @@ class Navigator(Law):
         compiled call when nothing is queued and no delayed fix can be waiting (a law reading the
         solution at every step)."""
         if not self._fast or self._queue or self._latent or self._k < 1:
-            return self.step_vector(t, v), self.solution_measures(v[0], v[1], v[2], h, north, east)
+            return self.step_vector(t, v), self.solution_measures(v[6], v[7], v[8], h, north, east)
         tt = t - self.t0
-        code, due, out = kernels.onboard_step_read(self._buf, self._ints, self._z, *v[0:9], tt,
-                                                   self._satellites(tt, v), *v[9:15], h, north, east)
+        code, due, out = kernels.onboard_step_read(self._buf, self._ints, self._z, *v[6:15], tt,
+                                                   self._satellites(tt, v), *v[0:6], h, north, east)
         if code < 0:            # a block of draws ran out, nothing done: the queued way refills it
-            return self.step_vector(t, v), self.solution_measures(v[0], v[1], v[2], h, north, east)
+            return self.step_vector(t, v), self.solution_measures(v[6], v[7], v[8], h, north, east)
         self._k += 1
         self._due = due
+        self.brief = self._k + 1 < due
         if code & 4:
             self._outv = tuple(self._logv.tolist())
         elif code & 3:          # owed something the call did not take (none does without a latency)
@@ -490,7 +502,7 @@ class Navigator(Law):
         if not (due or log or pending):
             return self._outv
         # the truth (geodetic, ENU velocity) where a fix is taken or delivered
-        lat, lon, h, v_enu = v[0], v[1], v[2], (v[4], v[3], -v[5])
+        lat, lon, h, v_enu = v[6], v[7], v[8], (v[10], v[9], -v[11])
         limit = int(round(v[15]))
         if gnss is not None and due:
             # a receiver solves for position and clock: no fix from fewer than four satellites
@@ -520,14 +532,14 @@ class Navigator(Law):
         if self._fast:
             if not code & 1:
                 # the first step, or a log the kernel did not take the truth of
-                self._truth_m[:] = v[0:9]
+                self._truth_m[:] = v[6:15]
             kernels.onboard_log_packed(self._buf, self._ints)
             self._outv = tuple(self._logv.tolist())
             return self._outv
         fixed, self._fixed = self._fixed, 0.0
         nis, self._nis = self._nis, math.nan
         tm = self._truth_m
-        tm[:] = v[0:9]
+        tm[:] = v[6:15]
         P = ekf.P if len(ekf.P) == 15 else np.ascontiguousarray(ekf.P[:15, :15])
         kernels.onboard_log(ekf.state.x, tm, ekf.gyro_bias, ekf.accel_bias, self._imu.gyro_bias,
                             self._imu.accel_bias, P, self._log, self._stats.sums)
@@ -572,7 +584,12 @@ class OnNavigation(Law):
         # the law's measurements that the solution replaces are not read (but north and east, which the
         # solution moves by its error from the truth's)
         own = [n for n in law.measures if n not in NAV_REPLACES or n in ("x", "y")]
-        self.measures = tuple(dict.fromkeys((*own, *navigator.measures, "h")))
+        # the navigator's rates and forces first: a step on which neither the law runs nor the navigator
+        # owes anything reads only those (brief_measures: when the law runs slower than the navigator)
+        nb = navigator.brief_measures
+        self.measures = tuple(dict.fromkeys((*navigator.measures[:nb], *own, *navigator.measures[nb:], "h")))
+        self.brief_measures = nb if self.every > 1 else 0
+        self.brief = False
         self.commands = law.commands
         self.logs = tuple(law.logs) + tuple(navigator.logs)
         self._outputs = tuple(law.commands) + tuple(law.logs)
@@ -618,6 +635,7 @@ class OnNavigation(Law):
         self.nav.reset(t0, m)
         self._k = 0
         self._last = None
+        self.brief = False
         self.law.reset(t0, self._substitute(m))
 
     def step(self, t, m):
@@ -631,7 +649,8 @@ class OnNavigation(Law):
             truth = self._truth_values(v)
             nav, s = self.nav.step_and_read(t, self._nav_values(v), *truth[3:])
         else:
-            nav = self.nav.step_vector(t, self._nav_values(v))
+            # a brief step's sequence is the navigator's first measurements already
+            nav = self.nav.step_vector(t, v if len(v) == self.brief_measures else self._nav_values(v))
             s = None
         if self._k % self.every == 0 or self._last is None:
             values = self._law_values(v, s if s is not None else self.nav.solution_measures(*self._truth_values(v)))
@@ -644,4 +663,6 @@ class OnNavigation(Law):
                     raise AfcsError(f"law {type(self.law).__name__} did not return command {missing[0]!r}")
                 self._last = tuple(res.get(k, math.nan) for k in self._outputs)
         self._k += 1
+        if self.brief_measures:
+            self.brief = self._k % self.every != 0 and self.nav.brief
         return self._last + nav

@@ -118,7 +118,9 @@ def _compiled_law_step(law, vector, meas, cmds, sensors):
 
     The law's measurements are read, and its commands written, through generated expressions
     (:func:`_si_terms`); a law with a vector step gets a list and returns a sequence, any other a
-    dict in and a dict out.
+    dict in and a dict out. A vector step with :attr:`afcs.laws.Law.brief_measures` gets only that
+    many of its first measurements while the law's ``brief`` is true (not through sensors, which
+    measure every signal at every step).
     """
     ns = {"law": law, "AfcsError": AfcsError, "name": type(law).__name__}
     items = [(b.get, b.scale, b.offset) for b in meas]
@@ -131,6 +133,10 @@ def _compiled_law_step(law, vector, meas, cmds, sensors):
     else:
         arg = ("[" + ", ".join(terms) + "]") if vector else ("{" + ", ".join(
             f"{n!r}: {t}" for n, t in zip(names, terms)) + "}")
+        brief = int(getattr(law, "brief_measures", 0) or 0)
+        if vector and 0 < brief < len(terms):
+            # a law that says its next step needs only its first measurements gets only those read
+            arg = f"[{', '.join(terms[:brief])}] if law.brief else {arg}"
     ns["step"] = law.step_vector if vector else law.step
     lines = ["def law_step(t):", f"    res = step(t, {arg})", "    try:"]
     for i, b in enumerate(cmds):
