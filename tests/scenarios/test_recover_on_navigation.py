@@ -163,6 +163,41 @@ def test_what_the_law_reads_is_the_solution_by_the_formulas_and_a_pickled_wrappe
     assert twin.nav.ekf.state.lat == nav.ekf.state.lat
 
 
+def test_the_step_and_read_generated_for_the_wrapper_flies_what_the_separate_calls_fly(monkeypatch):
+    """A law at the navigator's rate: the navigator's step and read generated on the wrapper's measurements
+    (Navigator.step_reader, one compiled call) give the outputs, solution and covariance that the step then
+    the read give, through fixes, an outage and three satellites; and the generated path was taken."""
+    from afcs.nav.gnss import GnssReceiver
+
+    monkeypatch.setattr(GnssReceiver, "BLOCK", 4)
+
+    def truth(k):
+        limit = 3.0 if 200 <= k < 320 else 32.0
+        return _truth(phi=0.2 * math.sin(k / 10.0), ve=100.0 + k / 10.0, vd=-2.0,
+                      **{"sensors/imu/gyro-x-rad_sec": 0.02 * math.cos(k / 10.0), "x": 120.0 + k, "y": -40.0 + k,
+                         "z": -900.0, "hdot": 2.0, "vground": 100.0, "sensors/gnss/tracking-limit": limit})
+
+    outs, reads = [], []
+    for fused in (True, False):
+        nav = Navigator(NavSettings(imu_hz=40.0, seed=6, outages=((4.0, 6.5),)))
+        w = OnNavigation(_Everything(), nav)
+        if not fused:
+            monkeypatch.setattr(Navigator, "step_reader", lambda self, at: None)
+        w.reset(0.0, truth(0))
+        calls = []
+        if fused:
+            read = w._read
+            w._read = lambda t, v: calls.append(t) or read(t, v)
+        outs.append([tuple(w.step_vector(k / 40.0, [truth(k)[n] for n in w.measures])) for k in range(1, 601)])
+        reads.append((nav.ekf.state.x.copy(), nav.ekf.P.copy(), len(calls)))
+    assert np.array_equal(np.array(outs[0]), np.array(outs[1]), equal_nan=True)
+    assert np.array_equal(reads[0][0], reads[1][0]) and np.array_equal(reads[0][1], reads[1][1])
+    # the fix marks of the 10 Hz logs: at 1 Hz from 1.025 s, none in the outage (4.025, 5.025, 6.025 s) or from
+    # three satellites (7.025 s)
+    assert sum(o[-2] == 1.0 for o in outs[0][::4]) == 14 - 3 - 1
+    assert reads[0][2] == 600 and reads[1][2] == 0
+
+
 def test_the_bench_flight_flown_on_the_ins_wraps_the_autopilot():
     """ins.profile_simulation's two flights with a navigator (afcs bench --nav): beside the autopilot, a
     Navigator of its own; flown on it, the autopilot inside OnNavigation and no other Navigator."""

@@ -280,6 +280,7 @@ class Navigator(Law):
         # filters step through their own methods
         self._fast = type(self._ekf) is LooseEKF
         self._queue, self._due = [], 1
+        self._own_reader = None
         if self._fast:
             self._pack()
 
@@ -338,6 +339,11 @@ class Navigator(Law):
             a, o = getattr(obj, attr), ints[kernels.PK_OFFSETS + i]
             setattr(obj, attr, buf[o:o + a.size].reshape(a.shape))
         self._ekf._ring = ints[kernels.PK_RING:kernels.PK_RING + 1]
+
+    def __getstate__(self):
+        state = dict(self.__dict__)
+        state.pop("_own_reader", None)          # generated: made again on first use
+        return state
 
     def __setstate__(self, state):
         # a pickled or deep-copied navigator: its arrays came back as copies, not views of its packed state
@@ -450,22 +456,57 @@ class Navigator(Law):
         """:meth:`step_vector` at `t` on `v`, then :meth:`solution_measures` with the truth's `h`, `north`,
         `east` (its latitude, longitude and ellipsoidal height are `v`'s): ``(logs, measures)``. In one
         compiled call when nothing is queued and no delayed fix can be waiting (a law reading the
-        solution at every step)."""
-        if not self._fast or self._queue or self._latent or self._k < 1:
-            return self.step_vector(t, v), self.solution_measures(v[6], v[7], v[8], h, north, east)
-        tt = t - self.t0
-        code, due, out = kernels.onboard_step_read(self._buf, self._ints, self._z, *v[6:15], tt,
-                                                   self._satellites(tt, v), *v[0:6], h, north, east)
-        if code < 0:            # a block of draws ran out, nothing done: the queued way refills it
-            return self.step_vector(t, v), self.solution_measures(v[6], v[7], v[8], h, north, east)
-        self._k += 1
-        self._due = due
-        self.brief = self._k + 1 < due
-        if code & 4:
-            self._outv = tuple(self._logv.tolist())
-        elif code & 3:          # owed something the call did not take (none does without a latency)
-            self._owed(tt, v, code)
-        return self._outv, out
+        solution at every step: :meth:`step_reader`)."""
+        if getattr(self, "_own_reader", None) is None:
+            n = len(self.measures)
+            self._own_reader = self.step_reader({**{m: i for i, m in enumerate(self.measures)}, "h": n, "x": n + 1,
+                                                 "y": n + 2}) or False
+        r = self._own_reader and self._own_reader(t, (*v, h, north, east))
+        if r:
+            return r
+        return self.step_vector(t, v), self.solution_measures(v[6], v[7], v[8], h, north, east)
+
+    def step_reader(self, at):
+        """A function ``read(t, v)`` that steps this navigator at `t` and reads what the solution replaces
+        (:meth:`step_and_read`) in one compiled call, from a caller's sequence `v`: `at` maps each of
+        :attr:`measures` and the truth's ``h``, ``x`` and ``y`` (height above ground, north and east of
+        the start; absent: not needed, 0) to its place in `v`. It returns ``(logs, measures)``, or None
+        where the step cannot be one call (intervals queued, the first step, a block of draws run out),
+        having done nothing: then step and read the usual way. None for a navigator that never can (a
+        delayed receiver, a filter not compiled). Made after each :meth:`reset`, for that run.
+
+        The reads are generated as indexing of `v`, so a law flying on the solution pays no copy of its
+        measurements for the navigator (:class:`OnNavigation`)."""
+        if not self._fast or self._latent:
+            return None
+
+        def term(name):
+            return f"v[{at[name]}]" if at.get(name) is not None else "0.0"
+
+        mine = [term(n) for n in self.measures]
+        limit = mine[15]
+        # the satellites a fix may use: none in an outage (_satellites)
+        sats = f"(0.0 if gnss.in_outage(tt) else {limit})" if self.s.outages and self.gnss is not None else limit
+        src = "\n".join((
+            "def read(t, v):",
+            "    if nav._queue or nav._k < 1:",
+            "        return None",
+            "    tt = t - nav.t0",
+            f"    code, due, out = kernel(nav._buf, nav._ints, nav._z, {', '.join(mine[6:15])}, tt, {sats}, "
+            f"{', '.join(mine[0:6])}, {term('h')}, {term('x')}, {term('y')})",
+            "    if code < 0:",
+            "        return None",
+            "    k = nav._k = nav._k + 1",
+            "    nav._due = due",
+            "    nav.brief = k + 1 < due",
+            "    if code & 4:",
+            "        nav._outv = tuple(nav._logv.tolist())",
+            "    elif code & 3:",
+            f"        nav._owed(tt, [{', '.join(mine)}], code)",
+            "    return nav._outv, out"))
+        ns = {"nav": self, "kernel": kernels.onboard_step_read, "gnss": self.gnss}
+        exec(src, ns)  # noqa: S102 (our own source)
+        return ns["read"]
 
     def _satellites(self, tt, v):
         """The satellites a fix at the run's time `tt` may use, from the step's measurements `v`: none in an
@@ -609,13 +650,23 @@ class OnNavigation(Law):
 
     def __getstate__(self):
         state = dict(self.__dict__)
-        for name in ("_nav_values", "_truth_values", "_law_values"):
+        for name in ("_nav_values", "_truth_values", "_law_values", "_read"):
             state.pop(name, None)
         return state
 
     def __setstate__(self, state):
         self.__dict__.update(state)
         self._generate()
+        if "_k" in state:           # reset before: its reader for the run it is in
+            self._read = self._reader()
+
+    def _reader(self):
+        """The navigator's step and read in one call on this wrapper's measurements, for a law at the
+        navigator's rate (:meth:`Navigator.step_reader`); None otherwise."""
+        if self.every != 1:
+            return None
+        at = {n: i for i, n in enumerate(self.measures)}
+        return self.nav.step_reader({n: at.get(n) for n in (*self.nav.measures, "h", "x", "y")})
 
     @property
     def events(self):
@@ -633,6 +684,7 @@ class OnNavigation(Law):
         # a Simulation decides it: a step patched after the wrapper was made is obeyed)
         self._law_vector = _vector_step(self.law)
         self.nav.reset(t0, m)
+        self._read = self._reader()
         self._k = 0
         self._last = None
         self.brief = False
@@ -646,8 +698,11 @@ class OnNavigation(Law):
         """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the law's commands and
         logs then the navigator's logs out."""
         if self.every == 1:
-            truth = self._truth_values(v)
-            nav, s = self.nav.step_and_read(t, self._nav_values(v), *truth[3:])
+            r = self._read and self._read(t, v)
+            if r:
+                nav, s = r
+            else:
+                nav, s = self.nav.step_and_read(t, self._nav_values(v), *self._truth_values(v)[3:])
         else:
             # a brief step's sequence is the navigator's first measurements already
             nav = self.nav.step_vector(t, v if len(v) == self.brief_measures else self._nav_values(v))
