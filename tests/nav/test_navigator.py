@@ -181,11 +181,22 @@ def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch,
     for nav in navs:
         nav.reset(0.0, truth(0))
     a, b = navs
-    fixes, marked = 0, NAV_LOGS.index("nav_fix")
+    fixes, marked, done = 0, NAV_LOGS.index("nav_fix"), 0
     for k in range(1, 1201):
         m = truth(k)
         v = [m[n] for n in Navigator.measures]
         h, north, east = 850.0 + k * 0.1, 3.0 * k, -k
+        if k == 2:
+            # the one call generated at the first use; its steps counted
+            reader = a._own_reader
+            assert callable(reader)
+
+            def counted(t, w):
+                nonlocal done
+                r = reader(t, w)
+                done += r is not None
+                return r
+            a._own_reader = counted
         logs_a, meas_a = a.step_and_read(k / 40.0, v, h, north, east)
         logs_b = b.step_vector(k / 40.0, v)
         meas_b = b.solution_measures(m["lat"], m["lon"], m["h_ell"], h, north, east)
@@ -195,6 +206,9 @@ def test_a_step_and_its_read_in_one_call_are_the_step_then_the_read(monkeypatch,
         fixes += (k - 1) % every == 0 and logs_a[marked] == 1.0
     assert np.array_equal(a.ekf.state.x, b.ekf.state.x) and np.array_equal(a.ekf.P, b.ekf.P)
     assert a.ekf.nis == b.ekf.nis and a._due == b._due
+    # in one call but where a block ran out and is drawn: the IMU's every 63 of the 1,199 intervals, the
+    # receiver's every 4 of the 29 fixes (those in the outage draw their row too), the first of each included
+    assert done == 1199 - math.ceil(1199 / 63) - math.ceil(29 / 4)
     # the first step is the reset's instant, so the fixes fall at 1.025 ... 29.025 s: none in the outage or
     # from three satellites
     assert fixes == 29 - 3 - 3

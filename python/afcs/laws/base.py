@@ -27,10 +27,12 @@ class Law:
         measurements on some steps: how many of the first :attr:`measures` it needs while its
         :attr:`brief` is true (0, the default: all of them at every step). A Simulation reads only
         those before such a step, and hands ``step_vector`` a shorter sequence; a caller that gives
-        the whole sequence anyway is not wrong, only slower.
+        the whole sequence anyway is not wrong, only slower. A law flown through sensors is read in
+        full at every step (its sensors measure every signal).
     brief : bool
         Set by the law after each step: whether its next step needs only its first
-        :attr:`brief_measures` measurements.
+        :attr:`brief_measures` measurements; set back to False by its :meth:`reset` (the
+        Simulation reads it before the first step too).
     """
 
     rate_hz: float = 200.0

@@ -461,7 +461,7 @@ class Navigator(Law):
             n = len(self.measures)
             self._own_reader = self.step_reader({**{m: i for i, m in enumerate(self.measures)}, "h": n, "x": n + 1,
                                                  "y": n + 2}) or False
-        r = self._own_reader and self._own_reader(t, (*v, h, north, east))
+        r = self._own_reader and self._own_reader(t, (*v[:len(self.measures)], h, north, east))
         if r:
             return r
         return self.step_vector(t, v), self.solution_measures(v[6], v[7], v[8], h, north, east)
@@ -470,7 +470,7 @@ class Navigator(Law):
         """A function ``read(t, v)`` that steps this navigator at `t` and reads what the solution replaces
         (:meth:`step_and_read`) in one compiled call, from a caller's sequence `v`: `at` maps each of
         :attr:`measures` and the truth's ``h``, ``x`` and ``y`` (height above ground, north and east of
-        the start; absent: not needed, 0) to its place in `v`. It returns ``(logs, measures)``, or None
+        the start; those three absent: not needed, 0) to its place in `v`. It returns ``(logs, measures)``, or None
         where the step cannot be one call (intervals queued, the first step, a block of draws run out),
         having done nothing: then step and read the usual way. None for a navigator that never can (a
         delayed receiver, a filter not compiled). Made after each :meth:`reset`, for that run.
@@ -479,6 +479,10 @@ class Navigator(Law):
         measurements for the navigator (:class:`OnNavigation`)."""
         if not self._fast or self._latent:
             return None
+
+        lost = [n for n in self.measures if at.get(n) is None]
+        if lost:
+            raise ParameterError(f"the navigator's step and read needs {', '.join(lost)} in the caller's measurements")
 
         def term(name):
             return f"v[{at[name]}]" if at.get(name) is not None else "0.0"
@@ -701,8 +705,9 @@ class OnNavigation(Law):
             r = self._read and self._read(t, v)
             if r:
                 nav, s = r
-            else:
-                nav, s = self.nav.step_and_read(t, self._nav_values(v), *self._truth_values(v)[3:])
+            else:           # the step and the read apart (the first step, a block of draws run out)
+                nav = self.nav.step_vector(t, self._nav_values(v))
+                s = self.nav.solution_measures(*self._truth_values(v))
         else:
             # a brief step's sequence is the navigator's first measurements already
             nav = self.nav.step_vector(t, v if len(v) == self.brief_measures else self._nav_values(v))
