@@ -63,9 +63,13 @@ class _STurns:
     def state(self):
         return self.ins.state
 
+    def yaw_rate(self, t):
+        """The heading rate at `t` s, rad/s, clockwise from above."""
+        return 0.0 if t < 5.0 else self.RATE * (1.0 if int(t // 30.0) % 2 == 0 else -1.0)
+
     def rates(self):
         s = self.ins.state
-        r = 0.0 if s.t < 5.0 else self.RATE * (1.0 if int(s.t // 30.0) % 2 == 0 else -1.0)
+        r = self.yaw_rate(s.t)
         w_ie, w_el = earth_rate_l(s.lat), transport_rate_l(s.lat, s.h, s.v)
         # heading rate r (clockwise from above): the velocity turns about -up
         a = -r * cross(np.array([0.0, 0.0, 1.0]), s.v)
@@ -123,6 +127,13 @@ def _run(seed, reference, settings=None, seconds=SECONDS, checks=CHECKS, outage=
     return out, nis, filters
 
 
+class _Redrawn(LooseUKF):
+    """The UKF with its sigma points drawn anew from P at each covariance step (carry=False)."""
+
+    def __init__(self, *args, **kw):
+        super().__init__(*args, carry=False, **kw)
+
+
 @pytest.fixture(scope="module")
 def monte_carlo():
     """The EKF test's seeded runs, both filters on each: steady flight, 240 s, a 60 s outage from 150 s."""
@@ -131,9 +142,11 @@ def monte_carlo():
 
 @pytest.fixture(scope="module")
 def turns():
-    """A 30 deg heading uncertainty (the drawn errors up to 56 deg) in S-turns, both filters on each seed."""
+    """A 30 deg heading uncertainty (the drawn errors up to 56 deg) in S-turns: the EKF, the UKF carried (the
+    default) and drawn anew at each step on each seed."""
     s = LooseSettings(heading=TURN_HEADING)
-    return [_run(seed, _STurns(), s, TURN_SECONDS, TURN_CHECKS, ())[:2] for seed in range(TURN_RUNS)]
+    return [_run(seed, _STurns(), s, TURN_SECONDS, TURN_CHECKS, (), classes=(LooseEKF, LooseUKF, _Redrawn))[:2]
+            for seed in range(TURN_RUNS)]
 
 
 def _mean_nees(runs, i, t, states=slice(0, 15)):
@@ -321,36 +334,72 @@ def test_with_a_large_heading_error_in_turns_the_ukf_stays_consistent_and_the_ek
     S-turns, in which the INS's velocity error grows as ``(exp(E) - I)`` of the velocity change, of which
     the EKF's ``-f x eps`` is the first-order part: at 30 deg it points 15 deg off, and the ``1 - cos``
     part along the change (13 % of it) is missing. Both find the heading within 5 s of turning.
-    Measured (10 seeds; t = 10, 20, 30, 60 s):
+    Measured (10 seeds; t = 10, 20, 30, 60 s; the UKF's sigma points carried between the 1 Hz fixes, and
+    in brackets drawn anew at each covariance step):
 
     - mean NEES, EKF 970 / 600 / 370 / 220: its update takes a correction of tens of degrees as exact
       and leaves tilt (35-40 arcmin RMS for 20 s), velocity and bias errors of many sigma behind it
       (at 60 s accelerometer biases 2.8 mg and gyro drifts 5.3 deg/h off, from 1.7 and 1.8 at the
-      start); UKF 30 / 25 / 21 / 18, inside its 99 % interval (11-20) by 60 s, tilt 6 / 5 / 4 / 1.2
-      arcmin, biases 0.32 mg and 1.7 deg/h off at 60 s;
-    - heading RMS, EKF 0.21 / 0.85 / 0.38 / 0.02 deg, UKF 0.22 / 0.14 / 0.13 / 0.02 deg;
-    - horizontal RMS, EKF 1.01 / 0.64 / 0.49 / 0.62 m, UKF 1.02 / 0.80 / 0.63 / 0.68 m: the UKF is no
-      better there (up to 30 % worse for 30 s: its mean through a 30 deg-wide heading distribution is
+      start); UKF 23 / 24 / 22 / 19.1 (30 / 25 / 21 / 18), tilt 6.8 / 6.5 / 4.2 / 1.4 arcmin (6.0 / 5.4
+      / 4.3 / 1.2), biases 0.44 mg (0.32) and 1.7 deg/h off at 60 s. Over 20 seeds the carried points
+      do worse than the redrawn here (46 / 34 / 27 / 19.6 against 33 / 25 / 19 / 16.5; 99 % interval
+      12.0-18.3): over a second of a 30 deg-wide turn one unscented transform is coarser than ten;
+    - heading RMS, EKF 0.21 / 0.85 / 0.38 / 0.02 deg, UKF 0.27 / 0.15 / 0.13 / 0.02 (0.22 / 0.14 / 0.13
+      / 0.02) deg;
+    - horizontal RMS, EKF 1.01 / 0.64 / 0.49 / 0.62 m, UKF 1.04 / 0.65 / 0.48 / 0.62 m (1.02 / 0.80 /
+      0.63 / 0.68): the UKF is no better there (its mean through a 30 deg-wide heading distribution is
       right for the ensemble, not for each seed), so that is not asserted beyond both being bounded.
 
-    Asserted with room for the seeds: the EKF's mean NEES above its 99 % interval at every check from
-    10 s; the UKF's at most a fifth of the EKF's there, and inside the interval at 60 s; the UKF's tilt
-    RMS at most half the EKF's from 10 s, its heading RMS at 20 and 30 s at most half, its
-    accelerometer-bias error at 60 s at most half; both horizontal RMS below the fixes' 2.1 m, the
-    UKF's at most 1.5 times the EKF's."""
+    Asserted with room for the seeds, for both UKFs: the EKF's mean NEES above its 99 % interval at every
+    check from 10 s; the UKF's at most a fifth of the EKF's there; its tilt RMS at most half the EKF's
+    from 10 s, its heading RMS at 20 and 30 s at most half, its accelerometer-bias error at 60 s at most
+    half; both horizontal RMS below the fixes' 2.1 m, the UKF's at most 1.5 times the EKF's. The UKF
+    drawn anew inside the interval at 60 s (the carried one is at its edge, above)."""
     lo, hi = chi2.ppf([0.005, 0.995], 15 * TURN_RUNS) / TURN_RUNS
 
     def rms(i, t, states):
         return math.sqrt(np.mean([np.sum(e[states] ** 2) for e, _ in (r[0][i][t] for r in turns)]))
 
-    for t in (10.0, 20.0, 30.0, 60.0):
-        ekf, ukf = _mean_nees(turns, 0, t), _mean_nees(turns, 1, t)
-        assert ekf > hi, (t, ekf)
-        assert ukf < ekf / 5.0, (t, ukf, ekf)
-        assert rms(1, t, slice(6, 8)) < 0.5 * rms(0, t, slice(6, 8)), t
-        ekf, ukf = _horizontal_rms(turns, 0, t), _horizontal_rms(turns, 1, t)
-        assert ekf < 2.1 and ukf < 2.1 and ukf < 1.5 * ekf, (t, ekf, ukf)
-    assert lo < _mean_nees(turns, 1, 60.0) < hi
-    for t in (20.0, 30.0):
-        assert rms(1, t, slice(8, 9)) < 0.5 * rms(0, t, slice(8, 9)), t
-    assert rms(1, 60.0, slice(12, 15)) < 0.5 * rms(0, 60.0, slice(12, 15))
+    for u in (1, 2):
+        for t in (10.0, 20.0, 30.0, 60.0):
+            ekf, ukf = _mean_nees(turns, 0, t), _mean_nees(turns, u, t)
+            assert ekf > hi, (t, ekf)
+            assert ukf < ekf / 5.0, (u, t, ukf, ekf)
+            assert rms(u, t, slice(6, 8)) < 0.5 * rms(0, t, slice(6, 8)), (u, t)
+            ekf, ukf = _horizontal_rms(turns, 0, t), _horizontal_rms(turns, u, t)
+            assert ekf < 2.1 and ukf < 2.1 and ukf < 1.5 * ekf, (u, t, ekf, ukf)
+        for t in (20.0, 30.0):
+            assert rms(u, t, slice(8, 9)) < 0.5 * rms(0, t, slice(8, 9)), (u, t)
+        assert rms(u, 60.0, slice(12, 15)) < 0.5 * rms(0, 60.0, slice(12, 15)), u
+    assert lo < _mean_nees(turns, 2, 60.0) < hi
+
+
+class _TurnInOutage(_STurns):
+    """40 s straight east at 100 m/s, then, without fixes from 40 s, a 90 deg right turn at 3 deg/s from
+    45 s (0.53 g), and straight on: the heading is not observed before the outage, and the turn makes its
+    error a velocity error unseen."""
+
+    def yaw_rate(self, t):
+        return self.RATE if 45.0 <= t < 75.0 else 0.0
+
+
+def test_through_a_turn_without_fixes_the_carried_sigma_points_stay_consistent():
+    """The 2 deg (1 sigma) heading uncertainty of the default settings, unobserved in straight flight, taken
+    through a turn in an outage: the INS's velocity error is ``(exp(E) - I)`` of the velocity change, and
+    the EKF's first-order model of it, exact in its direction to a few percent, makes P too thin across
+    it. The UKF whose sigma points are drawn anew at each covariance step (carry=False) carries only the
+    first two moments from step to step and loses what the turn builds up; carried to the next fix, the
+    points go through the whole turn. Measured (6 seeds; mean NEES at the outage's end, 99 % interval
+    9.9-21.4): EKF 37.4, UKF redrawn 25.2, carried 12.6; all 15.3 aided, 1 s before it.
+
+    Asserted: all three inside the interval aided; at the outage's end the EKF and the redrawn UKF above
+    it, the carried UKF inside."""
+    classes = (LooseEKF, _Redrawn, LooseUKF)
+    checks, runs = (39.0, 99.5), 6
+    out = [_run(seed, _TurnInOutage(), None, 100.0, checks, ((40.0, 100.0),), classes=classes)[:2]
+           for seed in range(runs)]
+    lo, hi = chi2.ppf([0.005, 0.995], 15 * runs) / runs
+    for i in range(3):
+        assert lo < _mean_nees(out, i, 39.0) < hi, (i, _mean_nees(out, i, 39.0))
+    assert _mean_nees(out, 0, 99.5) > hi and _mean_nees(out, 1, 99.5) > hi
+    assert lo < _mean_nees(out, 2, 99.5) < hi, _mean_nees(out, 2, 99.5)

@@ -9,19 +9,24 @@ unscented transformation", ACC 2002; Wan and van der Merwe, "The unscented
 Kalman filter for nonlinear estimation", 2000) each stand for a solution the
 truth might be:
 
-- at the start of each covariance interval, each sigma point's error is
-  taken out of the INS solution there (as the feedback takes an estimate
-  out: position and velocity subtracted, the attitude rotated by
-  ``exp(-E)``, multiplicative; the bias errors added to the bias estimates);
+- after an update (and at the start), each sigma point's error is taken
+  out of the INS solution (as the feedback takes an estimate out: position
+  and velocity subtracted, the attitude rotated by ``exp(-E)``,
+  multiplicative; the bias errors added to the bias estimates);
 - each of these solutions runs the nonlinear strapdown mechanisation over
-  the interval's stored IMU increments, compensated by its own biases;
+  each covariance interval's stored IMU increments, compensated by its own
+  biases, from one update to the next (``carry``): through an outage they
+  go through the whole manoeuvre, as the truths they stand for would;
 - its error is recovered against the INS solution at the interval's end
   (differences of position and velocity, the rotation vector of
   ``R~ R^T`` for the attitude), and the weighted mean and spread of the 31
-  errors are the propagated error's mean and covariance. The mean (not zero
-  when the errors are large enough for the mechanisation's nonlinearity to
-  show) is fed back into the INS at once, so that the solution is the
-  filter's estimate and the error state is zero again, as in the EKF.
+  errors are the propagated error's mean and covariance, to which the
+  process noise since their draw adds, propagated beside them by the EKF's
+  linear model (the noise is small: its own nonlinearity does not show).
+  The mean (not zero when the errors are large enough for the
+  mechanisation's nonlinearity to show) is fed back into the INS at once,
+  so that the solution is the filter's estimate and the error state is
+  zero again, as in the EKF.
 
 The update forms the innovation as the EKF does and takes its statistics
 from the sigma points' predicted measurements. The position and velocity
@@ -38,19 +43,22 @@ of degrees, where a sigma point of a large heading uncertainty lies.
 The sigma points run the INS's own compiled mechanisation
 (:func:`afcs.nav.strapdown.mechanise_columns`), the 31 solutions in one call
 (37 us a step); ``tests/nav/test_loose_ukf.py`` checks that the rows give
-each solution what one solution alone gives. The whole filter costs 5.1 ms
-per second flown with a 20 Hz IMU (the EKF 0.34 ms) and 13 ms at 100 Hz
-(the EKF 1.2 ms): its sigma points' moments and updates are numpy in the
-interpreter.
+each solution what one solution alone gives. The whole filter costs about
+3 ms per second flown with a 20 Hz IMU (the EKF 0.4 ms) and 6-7 ms at
+100 Hz (the EKF 1.2 ms), the IMU model, receiver and truth included: its
+sigma points' moments and updates are numpy in the interpreter.
 
 What it does not do: the update is one Gaussian step. With a heading
 uncertainty of tens of degrees the prior through the turn is not Gaussian
 (a banana in velocity), the update's posterior is an approximation, and the
-filter stays over-confident for tens of seconds (mean NEES 30 at 10 s,
+filter stays over-confident for tens of seconds (mean NEES 23 at 10 s,
 within its 99 % interval by 60 s, in the tests' S-turns at 30 deg; the
 EKF's 1,000 and 200): an iterated or Gaussian-sum update would go further.
-The sigma points are drawn anew from P at each covariance step, so only
-the first two moments carry from one step to the next.
+Drawn anew from P at each covariance step instead (``carry=False``, as
+before), the points carry only the first two moments from one step to the
+next: through a turn without fixes with the default 2 deg heading
+uncertainty the filter is then over-confident where the carried points are
+not (``tests/nav/test_loose_ukf.py``).
 """
 
 from __future__ import annotations
@@ -84,6 +92,20 @@ def _rotvec_from_quat(q):
     return k * q[1:]
 
 
+class _Points:
+    """Sigma points as the solutions they stand for (:meth:`LooseUKF.propagate`): ``xs`` (rows of
+    ``NavState.x``), their bias errors against the filter's estimates (``bias``: gyro then accelerometer,
+    rows of 6), their last compensated increments (``prevs``) and whether they have any (``has_prev``),
+    their errors of a held height and vertical velocity (``held``, or None), the noise propagated beside
+    them since their draw (``Pq``) and the covariance they gave (``P``)."""
+
+    __slots__ = ("xs", "bias", "prevs", "has_prev", "held", "Pq", "P")
+
+    def __init__(self, xs, bias, prevs, has_prev, held):
+        self.xs, self.bias, self.prevs, self.has_prev, self.held = xs, bias, prevs, has_prev, held
+        self.Pq, self.P = np.zeros((N_STATES, N_STATES)), None
+
+
 class LooseUKF(LooseEKF):
     """The loosely coupled filter as an error-state unscented Kalman filter around a strapdown INS.
 
@@ -100,15 +122,23 @@ class LooseUKF(LooseEKF):
         (1e-3, often quoted) shrinks them to the mean and the filter towards
         a second-order EKF, which misses most of a large heading error's
         nonlinearity. Measured in the tests' S-turns with a 30 deg heading
-        uncertainty (20 seeds, mean NEES at 10 s): 105 at 1e-3, 30-33 at
-        0.45-0.5, 49 at 0.6, 69 at 0.75, the EKF 1,150; at 45 deg 0.6 does
-        better than 0.5 (50 against 150), and alpha = 1 (3.9 sigma, 174 deg
-        of heading, where rotation vectors wrap) diverges.
+        uncertainty (20 seeds, mean NEES at 10 s, the EKF 1,150): carried,
+        100 at 1e-3, 46 at 0.5, 35 at 0.6, 33 at 0.75; drawn anew at each
+        step, 105, 30-33 at 0.45-0.5, 49 at 0.6, 69 at 0.75. At 45 deg 0.6
+        does better than 0.5 (carried 45 against 64, drawn anew 50 against
+        150), and alpha = 1 (3.9 sigma, 174 deg of heading, where rotation
+        vectors wrap) diverges. The default stays at the Gauss-Hermite
+        spread: a larger one overstates the fourth moments, which reads as
+        margin in these turns.
     beta : float
         Prior knowledge of the distribution, >= 0; 2 is optimal for a
         Gaussian (the fourth-order term of the covariance).
     kappa : float
         Secondary scaling, > -15 (``n + kappa > 0``).
+    carry : bool
+        Carry the sigma points' solutions from one update to the next, the noise since their draw
+        propagated beside them by the linear model (the default), or draw them anew from P at each
+        covariance step. A P set from outside is drawn from at the next step.
 
     Attributes
     ----------
@@ -125,7 +155,7 @@ class LooseUKF(LooseEKF):
     """
 
     def __init__(self, state, imu, settings=None, hold_height=None, covariance_hz=10.0, alpha=0.5, beta=2.0,
-                 kappa=0.0):
+                 kappa=0.0, carry=True):
         self.alpha = check_real("UKF alpha", alpha, "", 0.0, 1.0, open_low=True)
         self.beta = check_real("UKF beta", beta, "", 0.0)
         self.kappa = check_real("UKF kappa", kappa, "", -N_STATES, open_low=True)
@@ -137,6 +167,8 @@ class LooseUKF(LooseEKF):
         self.wm[0] = lam / (n + lam)
         self.wc = self.wm.copy()
         self.wc[0] += 1.0 - self.alpha ** 2 + self.beta
+        self.carry = bool(carry)
+        self._carried = None             # the sigma points' solutions carried to the next update (carry)
         self._steps = []                 # the raw increments of the covariance interval under way
         self._start = None               # the INS solution and its last increments where it began
         self._last_dt = None
@@ -197,68 +229,94 @@ class LooseUKF(LooseEKF):
     def propagate(self):
         """Propagate the error's mean and covariance over the IMU intervals since the last time.
 
-        Each sigma point's solution runs the mechanisation through the stored increments; the noise
-        enters as the EKF's trapezoid (``Phi (P + Q/2) Phi^T + Q/2`` with Phi the nonlinear flow), and the
-        propagated mean is fed back into the INS.
+        Each sigma point's solution runs the mechanisation through the stored increments, and the propagated
+        mean is fed back into the INS. With :attr:`carry` the points' solutions go on from where they are
+        until the next update, and the noise since their draw is propagated beside them by the linear
+        model (``Pq = Phi (Pq + Q/2) Phi^T + Q/2``, the EKF's trapezoid and transition), their spread
+        and Pq summing to P; without, they are drawn anew from ``P + Q/2`` at each step and Q/2 added.
         """
         steps = self._steps
         if not steps:
             return
-        start, prev, prev_dt = self._start
         T = sum(s[2] for s in steps)
         qd = self._process_noise(T)
-        chi = self.sigma_points(self.P + 0.5 * qd)
-        x = chi.T                        # components first, a sigma point per column
-        k = x.shape[1]
         hold = self.ins.hold_height
-        # the solutions the sigma points stand for, rows of NavState.x: their errors taken out of the INS,
-        # as the feedback does
-        xs = np.empty((k, 11))
-        xs[:, 0], xs[:, 1], xs[:, 2] = start.lat - x[0], start.lon - x[1], start.h - x[2]
-        xs[:, 3:6] = start.v[None, :] - chi[:, 3:6]
-        xs[:, 10] = start.t
+        pts = self._carried
+        if pts is None or not self.carry or pts.P is not self.P:
+            # new points (P set from outside since their draw counts as an update)
+            pts = self._draw(self.P if self.carry else self.P + 0.5 * qd)
+        xs, prevs = pts.xs, pts.prevs
+        k = xs.shape[0]
         hold_h = hold_vu = None
         if hold is not None:
             # the held height and vertical velocity are the external height's: each point holds its own
             # errors of them, constant (the EKF's rows of zeros), which still enter the other states
             # (its columns: Coriolis, the radii)
-            hold_h, hold_vu = hold - x[2], -x[5]
-            xs[:, 2], xs[:, 5] = hold_h, hold_vu
-        xs[:, 6:10] = kernels.qmul_rows(kernels.quat_from_rotvec_rows(np.ascontiguousarray(-chi[:, 6:9])),
-                                        np.tile(start.q, (k, 1)))
-        bg, ba = self.gyro_bias[None, :] + chi[:, 9:12], self.accel_bias[None, :] + chi[:, 12:15]
-        has_prev = prev is not None and self.ins.coning
-        prevs = np.zeros((k, 6))
-        if has_prev:
-            # the INS's previous increments, compensated by each point's biases instead of the estimate's
-            prevs[:, 0:3] = prev[None, 0:3] - chi[:, 9:12] * prev_dt
-            prevs[:, 3:6] = prev[None, 3:6] - chi[:, 12:15] * prev_dt
+            hold_h, hold_vu = hold - pts.held[0], -pts.held[1]
+        bg, ba = self.gyro_bias[None, :] + pts.bias[:, 0:3], self.accel_bias[None, :] + pts.bias[:, 3:6]
+        has_prev = pts.has_prev
         for dth, dvb, dt in steps:
             th, dvp = dth[None, :] - bg * dt, dvb[None, :] - ba * dt
             alpha, dvc = kernels.compensate_columns(th, dvp, prevs, has_prev)
             mechanise_columns(xs, alpha, dvc, dt, hold_h, hold_vu)
             prevs[:, 0:3], prevs[:, 3:6] = th, dvp
             has_prev = True
+        pts.has_prev = True
         # each point's error against the INS's own solution at the interval's end
         st = self.ins.state
-        y = np.empty_like(x)
+        y = np.empty((N_STATES, k))
         y[0] = st.lat - xs[:, 0]
         y[1] = np.remainder(st.lon - xs[:, 1] + math.pi, 2.0 * math.pi) - math.pi
         y[2] = st.h - xs[:, 2]
         y[3:6] = st.v[:, None] - xs[:, 3:6].T
         # R~ = exp(E) R: exp(E) is q~ q^-1
         y[6:9] = _rotvec_from_quat(kernels.qmul_rows(np.tile(st.q, (k, 1)), xs[:, 6:10] * _CONJ).T)
-        y[9:15] = x[9:15]
+        y[9:15] = pts.bias.T
         if hold is not None:
-            y[2], y[5] = x[2], x[5]
+            y[2], y[5] = pts.held
         y = y.T
         mean, _, cov = self._moments(y, y)
-        P = cov + 0.5 * qd
-        self.P = 0.5 * (P + P.T)
+        if self.carry:
+            phi = kernels.transition(self.state.x, self._acc, hold is not None, self._taus)
+            pts.Pq = phi @ (pts.Pq + 0.5 * qd) @ phi.T + 0.5 * qd
+            P = cov + pts.Pq
+        else:
+            P = cov + 0.5 * qd
+        self.P = pts.P = 0.5 * (P + P.T)
+        self._carried = pts if self.carry else None
         self._steps, self._start = [], None
         self._acc[:] = 0.0
-        # the solution becomes the propagated mean: the error state is zero again
+        # the solution becomes the propagated mean: the error state is zero again, and the points' bias
+        # errors are against the bias estimates it moves
         self._feedback(mean)
+        pts.bias -= mean[9:15]
+
+    def _draw(self, P):
+        """The sigma points of covariance `P` as the solutions they stand for, at the start of the interval
+        under way: :class:`_Points`."""
+        start, prev, prev_dt = self._start
+        chi = self.sigma_points(P)
+        x = chi.T                        # components first, a sigma point per column
+        k = x.shape[1]
+        # the solutions the sigma points stand for, rows of NavState.x: their errors taken out of the INS,
+        # as the feedback does
+        xs = np.empty((k, 11))
+        xs[:, 0], xs[:, 1], xs[:, 2] = start.lat - x[0], start.lon - x[1], start.h - x[2]
+        xs[:, 3:6] = start.v[None, :] - chi[:, 3:6]
+        xs[:, 10] = start.t
+        held = None
+        if self.ins.hold_height is not None:
+            held = (x[2].copy(), x[5].copy())
+            xs[:, 2], xs[:, 5] = self.ins.hold_height - held[0], -held[1]
+        xs[:, 6:10] = kernels.qmul_rows(kernels.quat_from_rotvec_rows(np.ascontiguousarray(-chi[:, 6:9])),
+                                        np.tile(start.q, (k, 1)))
+        has_prev = prev is not None and self.ins.coning
+        prevs = np.zeros((k, 6))
+        if has_prev:
+            # the INS's previous increments, compensated by each point's biases instead of the estimate's
+            prevs[:, 0:3] = prev[None, 0:3] - chi[:, 9:12] * prev_dt
+            prevs[:, 3:6] = prev[None, 3:6] - chi[:, 12:15] * prev_dt
+        return _Points(xs, chi[:, 9:15].copy(), prevs, has_prev, held)
 
     # -- update
 
@@ -309,4 +367,5 @@ class LooseUKF(LooseEKF):
         P = self.P - K @ S @ K.T
         self.P = 0.5 * (P + P.T)
         self._feedback(x_bar + K @ nu)
+        self._carried = None             # the next step draws its points from the posterior
         return z[rows]
