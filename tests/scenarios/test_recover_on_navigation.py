@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from afcs.errors import ParameterError
+from afcs.errors import AfcsError, ParameterError
 from afcs.laws.base import Law, vector_step_of
 from afcs.nav.onboard import NAV_REPLACES, Navigator, NavSettings, OnNavigation
 from afcs.scenarios import get_scenario
@@ -305,3 +305,38 @@ def test_bad_navigation_options_are_refused(params, message):
     p.update(params, duration=60.0)
     with pytest.raises(ParameterError, match=message):
         sc.simulate(p)
+
+
+def test_a_dict_law_on_the_navigation_gives_its_commands_and_logs_in_order_a_missing_log_nan():
+    """A law on dicts flown on the solution: its commands and logs come out in commands + logs order
+    (picked at once), a log it leaves out is NaN, a command it leaves out is refused by name."""
+
+    class _Commanding(Law):
+        rate_hz = 40.0
+        measures = ("phi", "vcas")
+        commands = ("aileron_cmd", "elevator_cmd")
+        logs = ("roll_seen", "speed_seen")
+
+        def reset(self, t0, m):
+            self.drop = None
+
+        def step(self, t, m):
+            out = {"elevator_cmd": -m["vcas"] / 100.0, "aileron_cmd": 2.0 * m["phi"], "speed_seen": m["vcas"],
+                   "roll_seen": m["phi"], "extra": 1.0}
+            if self.drop:
+                del out[self.drop]
+            return out
+
+    w = OnNavigation(_Commanding(), Navigator(NavSettings(imu_hz=40.0, gnss=None, seed=2)))
+    m = _truth()
+    w.reset(0.0, m)
+    n = len(w.law.commands) + len(w.law.logs)
+    out = w.step_vector(0.0, [m[k] for k in w.measures])[:n]
+    phi = w.law.step(0.0, {"phi": w.nav.ekf.state.euler[0], "vcas": 100.0})["roll_seen"]
+    assert out == (2.0 * phi, -1.0, phi, 100.0)
+    w.law.drop = "roll_seen"
+    out = w.step_vector(0.025, [m[k] for k in w.measures])[:n]
+    assert out[1] == -1.0 and math.isnan(out[2]) and out[3] == 100.0
+    w.law.drop = "elevator_cmd"
+    with pytest.raises(AfcsError, match="_Commanding did not return command 'elevator_cmd'"):
+        w.step_vector(0.05, [m[k] for k in w.measures])

@@ -651,10 +651,21 @@ class OnNavigation(Law):
         replaced = {n: j for j, n in enumerate(NAV_REPLACES)}
         terms = [f"s[{replaced[n]}]" if n in replaced else f"v[{at[n]}]" for n in self.law.measures]
         self._law_values = eval("lambda v, s: [" + ", ".join(terms) + "]")  # noqa: S307 (our own source)
+        # a dict law's commands and logs, in order, picked at once (where one is missing: _outputs_of)
+        outs = self._outputs
+        self._pick_outputs = itemgetter(*outs) if len(outs) > 1 else (lambda r: (r[outs[0]],)) if outs else \
+            (lambda r: ())
+
+    def _outputs_of(self, res):
+        """A dict law's result as the tuple of its commands and logs, a log it left out NaN."""
+        missing = [c for c in self.law.commands if c not in res]
+        if missing:
+            raise AfcsError(f"law {type(self.law).__name__} did not return command {missing[0]!r}")
+        return tuple(res.get(k, math.nan) for k in self._outputs)
 
     def __getstate__(self):
         state = dict(self.__dict__)
-        for name in ("_nav_values", "_truth_values", "_law_values", "_read"):
+        for name in ("_nav_values", "_truth_values", "_law_values", "_read", "_pick_outputs"):
             state.pop(name, None)
         return state
 
@@ -718,10 +729,10 @@ class OnNavigation(Law):
                 self._last = tuple(self.law.step_vector(t, values))
             else:
                 res = self.law.step(t, dict(zip(self.law.measures, values)))
-                missing = [c for c in self.law.commands if c not in res]
-                if missing:
-                    raise AfcsError(f"law {type(self.law).__name__} did not return command {missing[0]!r}")
-                self._last = tuple(res.get(k, math.nan) for k in self._outputs)
+                try:
+                    self._last = self._pick_outputs(res)
+                except (KeyError, TypeError):       # a log left out (NaN), or a command (refused)
+                    self._last = self._outputs_of(res)
         self._k += 1
         if self.brief_measures:
             self.brief = self._k % self.every != 0 and self.nav.brief
