@@ -212,6 +212,12 @@ def test_bench_nav_json():
         # the autopilot flown on the solution: its share measured as the Navigator's beside it
         assert math.isfinite(r["flown_share"])
         assert -1.0 < r["flown_share_p10"] <= r["flown_share"] <= r["flown_share_p90"]
+    # a fault-tolerant law on the INS for the RECOVER scenarios' shortest run, 60 s: the chain's time inside
+    # the run, a part of it
+    f = json.loads(p.stdout)["flown_ftc"]
+    assert f["control"] == "indi" and f["simulated_s"] == pytest.approx(60.0, abs=0.01) and f["steps"] >= 60 * 40
+    assert 0.0 < f["navigation_cpu_s"] < f["cpu_s"] and f["share"] == pytest.approx(
+        f["navigation_cpu_s"] / (f["cpu_s"] - f["navigation_cpu_s"]))
 
 
 def test_check_trim_linearize_json(capsys):

@@ -344,13 +344,19 @@ class NavBenchResult:
         ``flown_share_p90``): the same flight's added CPU time when the autopilot flies on the solution
         (:class:`afcs.nav.onboard.OnNavigation`, reading it at every one of its 40 Hz steps) against
         flying on the truth.
+    flown_ftc : dict or None
+        A fault-tolerant law flying on the solution (:func:`_flown_ftc`): ``scenario``, ``control``,
+        ``simulated_s``, ``steps``, the run's CPU seconds ``cpu_s`` (its trims included), the chain's
+        ``navigation_cpu_s`` (the wrapper's time less the law's own, timed inside the run) and ``share``,
+        that over the rest of the run.
     """
 
     rows: list
     in_loop: list = ()
+    flown_ftc: dict = None
 
     def to_dict(self):
-        return {"rows": self.rows, "in_loop": list(self.in_loop)}
+        return {"rows": self.rows, "in_loop": list(self.in_loop), "flown_ftc": self.flown_ftc}
 
 
 def _navigator_steps(imu_hz, seconds):
@@ -384,6 +390,48 @@ def _navigator_steps(imu_hz, seconds):
         kinds[kind].append(dt * 1e6)
     return {f"{kind}_step_us": statistics.median(v) if v else math.nan for kind, v in kinds.items()} | \
         {"steps": len(times), "navigator_wall_s": sum(t[3] for t in times)}
+
+
+def _flown_ftc(seconds, scenario="recover-aileron-stuck", control="indi"):
+    """The chain's CPU share of a run of a fault-tolerant law flying on it (``-p nav=ins``), timed inside
+    the run: :class:`afcs.nav.onboard.OnNavigation`'s steps less the law's own, over the rest of the run.
+
+    Paired whole runs cannot give it: two runs of the same 15 s command differ by more than the chain
+    costs. Left out, so the share is a floor: what the chain's data in the caches costs the law and
+    JSBSim, and the sensors' reading of the navigator's truth inputs.
+    """
+    from .laws import ndi
+    from .laws.base import vector_step_of
+    from .nav.onboard import OnNavigation
+    from .scenarios import get_scenario
+
+    spent = {"wrapper": 0.0, "law": 0.0, "steps": 0}
+    clock, wrapper_step, law_step = time.process_time, OnNavigation.step_vector, ndi._FlightPathFTC.step
+
+    @vector_step_of(OnNavigation.step, per_instance=True)
+    def timed_wrapper(self, t, v):
+        t0 = clock()
+        out = wrapper_step(self, t, v)
+        spent["wrapper"] += clock() - t0
+        spent["steps"] += 1
+        return out
+
+    def timed_law(self, t, m):
+        t0 = clock()
+        out = law_step(self, t, m)
+        spent["law"] += clock() - t0
+        return out
+
+    OnNavigation.step_vector, ndi._FlightPathFTC.step = timed_wrapper, timed_law
+    try:
+        t0 = clock()
+        res = get_scenario(scenario).run(control=control, nav="ins", duration=seconds)
+        cpu = clock() - t0
+    finally:
+        OnNavigation.step_vector, ndi._FlightPathFTC.step = wrapper_step, law_step
+    nav = spent["wrapper"] - spent["law"]
+    return {"scenario": scenario, "control": control, "simulated_s": res.sim.t_end, "steps": spent["steps"],
+            "cpu_s": cpu, "navigation_cpu_s": nav, "share": nav / (cpu - nav)}
 
 
 def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):
@@ -498,7 +546,8 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
                                 seconds, RECORD_HZ)
         row.update({f"flown_{k}": v for k, v in flown.items() if k.startswith("share")})
         in_loop.append(row)
-    return NavBenchResult(rows, in_loop)
+    # the RECOVER scenarios fly 60 s at least
+    return NavBenchResult(rows, in_loop, _flown_ftc(max(60.0, min(duration, 900.0))))
 
 
 @dataclass(frozen=True)
