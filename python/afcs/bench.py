@@ -486,7 +486,8 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
     loop_rates : sequence of float
         IMU rates of the closed-loop measurement, Hz (divisors of JSBSim's 120 Hz).
     duration : float
-        Simulated seconds at each rate.
+        Simulated seconds at each rate; the closed-loop flights fly at most 120 s of it, the fault-tolerant
+        run on the INS (:func:`_flown_ftc`) 60-900 s of it.
     """
     import math
 
