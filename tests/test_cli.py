@@ -216,8 +216,10 @@ def test_bench_nav_json():
     # the run, a part of it
     f = json.loads(p.stdout)["flown_ftc"]
     assert f["control"] == "indi" and f["simulated_s"] == pytest.approx(60.0, abs=0.01) and f["steps"] >= 60 * 40
-    assert 0.0 < f["navigation_cpu_s"] < f["cpu_s"] and f["share"] == pytest.approx(
-        f["navigation_cpu_s"] / (f["cpu_s"] - f["navigation_cpu_s"]))
+    # the law's own time taken out (about a tenth of its step is the chain's)
+    assert 0.0 < f["navigation_cpu_s"] < f["law_cpu_s"] < f["wrapper_cpu_s"] < f["cpu_s"]
+    assert f["navigation_cpu_s"] == pytest.approx(f["wrapper_cpu_s"] - f["law_cpu_s"])
+    assert f["share"] == pytest.approx(f["navigation_cpu_s"] / (f["cpu_s"] - f["navigation_cpu_s"]))
 
 
 def test_check_trim_linearize_json(capsys):

@@ -346,9 +346,9 @@ class NavBenchResult:
         flying on the truth.
     flown_ftc : dict or None
         A fault-tolerant law flying on the solution (:func:`_flown_ftc`): ``scenario``, ``control``,
-        ``simulated_s``, ``steps``, the run's CPU seconds ``cpu_s`` (its trims included), the chain's
-        ``navigation_cpu_s`` (the wrapper's time less the law's own, timed inside the run) and ``share``,
-        that over the rest of the run.
+        ``simulated_s``, ``steps``, the run's CPU seconds ``cpu_s`` (its trims included), the wrapper's
+        steps' ``wrapper_cpu_s`` and the law's own ``law_cpu_s`` in them, the chain's ``navigation_cpu_s``
+        (the one less the other) and ``share``, that over the rest of the run.
     """
 
     rows: list
@@ -397,8 +397,10 @@ def _flown_ftc(seconds, scenario="recover-aileron-stuck", control="indi"):
     the run: :class:`afcs.nav.onboard.OnNavigation`'s steps less the law's own, over the rest of the run.
 
     Paired whole runs cannot give it: two runs of the same 15 s command differ by more than the chain
-    costs. Left out, so the share is a floor: what the chain's data in the caches costs the law and
-    JSBSim, and the sensors' reading of the navigator's truth inputs.
+    costs. It is neither a floor nor a ceiling: left out are what the chain's data in the caches costs
+    the law and JSBSim, and the sensors' reading of the navigator's truth inputs; counted in are the
+    law's dict of measurements and the picking of its outputs, which a run on the truth does too (in the
+    Simulation), and the timing's own overhead.
     """
     from .laws import ndi
     from .laws.base import vector_step_of
@@ -431,7 +433,8 @@ def _flown_ftc(seconds, scenario="recover-aileron-stuck", control="indi"):
         OnNavigation.step_vector, ndi._FlightPathFTC.step = wrapper_step, law_step
     nav = spent["wrapper"] - spent["law"]
     return {"scenario": scenario, "control": control, "simulated_s": res.sim.t_end, "steps": spent["steps"],
-            "cpu_s": cpu, "navigation_cpu_s": nav, "share": nav / (cpu - nav)}
+            "cpu_s": cpu, "wrapper_cpu_s": spent["wrapper"], "law_cpu_s": spent["law"], "navigation_cpu_s": nav,
+            "share": nav / (cpu - nav)}
 
 
 def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):

@@ -353,8 +353,9 @@ def test_with_a_large_heading_error_in_turns_the_ukf_stays_consistent_and_the_ek
     Asserted with room for the seeds, for both UKFs: the EKF's mean NEES above its 99 % interval at every
     check from 10 s; the UKF's at most a fifth of the EKF's there; its tilt RMS at most half the EKF's
     from 10 s, its heading RMS at 20 and 30 s at most half, its accelerometer-bias error at 60 s at most
-    half; both horizontal RMS below the fixes' 2.1 m, the UKF's at most 1.5 times the EKF's. The UKF
-    drawn anew inside the interval at 60 s (the carried one is at its edge, above)."""
+    half; both horizontal RMS below the fixes' 2.1 m, the UKF's at most 1.5 times the EKF's; both inside
+    the interval at 60 s on these seeds (the carried one at 19.1 of 19.8; over 20 seeds it is outside,
+    above)."""
     lo, hi = chi2.ppf([0.005, 0.995], 15 * TURN_RUNS) / TURN_RUNS
 
     def rms(i, t, states):
@@ -371,7 +372,7 @@ def test_with_a_large_heading_error_in_turns_the_ukf_stays_consistent_and_the_ek
         for t in (20.0, 30.0):
             assert rms(u, t, slice(8, 9)) < 0.5 * rms(0, t, slice(8, 9)), (u, t)
         assert rms(u, 60.0, slice(12, 15)) < 0.5 * rms(0, 60.0, slice(12, 15)), u
-    assert lo < _mean_nees(turns, 2, 60.0) < hi
+        assert lo < _mean_nees(turns, u, 60.0) < hi, (u, _mean_nees(turns, u, 60.0))
 
 
 class _TurnInOutage(_STurns):

@@ -95,9 +95,14 @@ def test_bad_navigation_settings_are_refused():
     for kwargs, message in (({"imu": "automotive"}, "unknown IMU grade"), ({"gnss": "galileo"}, "unknown GNSS"),
                             ({"gnss_hz": 0.0}, "outside 0.1-20 Hz"), ({"imu_hz": float("nan")}, "not a number"),
                             ({"latency": 5.0}, "latency"), ({"lever_arm": (0.0, float("inf"), 0.0)}, "lever"),
-                            ({"outages": ((float("nan"), 10.0),)}, "outage")):
+                            ({"outages": ((float("nan"), 10.0),)}, "outage"), ({"carry": "no"}, "True or False"),
+                            ({"carry": False}, "the UKF's")):
         with pytest.raises(AfcsError, match=message):
             NavSettings(**kwargs)
+    # the UKF's sigma points drawn anew at each step, from the settings
+    nav = Navigator(NavSettings(estimator="ukf", carry=False))
+    nav.reset(0.0, {n: 0.0 for n in Navigator.measures} | {"lat": 0.9, "h_ell": 900.0, "fz_cg": -9.8})
+    assert nav.ekf.carry is False and Navigator(NavSettings(estimator="ukf")).s.carry is True
     from afcs.nav.ekf import LooseSettings
     with pytest.raises(ParameterError, match="must be positive"):
         LooseSettings(position=0.0)

@@ -76,6 +76,9 @@ class NavSettings:
         The ranging receiver of tight coupling.
     estimator : {"ekf", "ukf"}
         The loosely coupled filter: :class:`~afcs.nav.ekf.LooseEKF` or :class:`~afcs.nav.ukf.LooseUKF`.
+    carry : bool
+        The UKF's sigma points carried from one fix to the next, or drawn anew at each covariance step
+        (:class:`~afcs.nav.ukf.LooseUKF`'s `carry`).
     log_hz : float or None
         Rate of the logs' errors against the truth, bounds and NEES, Hz (every ``round(imu_hz / log_hz)``
         IMU steps; None: every step). They are diagnostics, not navigation: at the recorder's rate they
@@ -96,6 +99,7 @@ class NavSettings:
     ranging: RangingSettings = field(default_factory=RangingSettings)
     log_hz: float | None = 10.0
     estimator: str = "ekf"
+    carry: bool = True
 
     def __post_init__(self):
         check_numbers(self)
@@ -105,6 +109,10 @@ class NavSettings:
             raise ParameterError(f"estimator {self.estimator!r}: 'ekf' or 'ukf'")
         if self.estimator == "ukf" and self.coupling == "tight":
             raise ParameterError("the UKF is loosely coupled: estimator 'ukf' takes coupling 'loose'")
+        if not isinstance(self.carry, bool):
+            raise ParameterError(f"carry {self.carry!r}: True or False")
+        if not self.carry and self.estimator != "ukf":
+            raise ParameterError("carry=False is the UKF's (estimator 'ukf'): the EKF has no sigma points")
         if self.log_hz is not None and not self.log_hz > 0.0:
             raise ParameterError(f"log rate {self.log_hz!r} Hz: positive, or None for every step")
         if self.coupling == "tight" and self.latency != 0.0:
@@ -262,7 +270,8 @@ class Navigator(Law):
         else:
             if s.gnss:
                 self.gnss = GnssReceiver(s.gnss, s.gnss_hz, latency=s.latency, outages=s.outages, seed=s.seed)
-            self._ekf = (LooseUKF if s.estimator == "ukf" else LooseEKF)(start, s.imu, s.filter)
+            self._ekf = LooseUKF(start, s.imu, s.filter, carry=s.carry) if s.estimator == "ukf" else \
+                LooseEKF(start, s.imu, s.filter)
         self._k = 0
         self.brief = False
         # the truth's rate and force at the interval's end (row 0) and start (row 1)
@@ -730,8 +739,9 @@ class OnNavigation(Law):
             else:
                 res = self.law.step(t, dict(zip(self.law.measures, values)))
                 try:
-                    self._last = self._pick_outputs(res)
-                except (KeyError, TypeError):       # a log left out (NaN), or a command (refused)
+                    # a plain dict at once (a mapping with defaults would fill in what it left out)
+                    self._last = self._pick_outputs(res) if type(res) is dict else self._outputs_of(res)
+                except KeyError:                     # a log left out (NaN), or a command (refused)
                     self._last = self._outputs_of(res)
         self._k += 1
         if self.brief_measures:

@@ -52,8 +52,8 @@ What it does not do: the update is one Gaussian step. With a heading
 uncertainty of tens of degrees the prior through the turn is not Gaussian
 (a banana in velocity), the update's posterior is an approximation, and the
 filter stays over-confident for tens of seconds (mean NEES 23 at 10 s,
-within its 99 % interval by 60 s, in the tests' S-turns at 30 deg; the
-EKF's 1,000 and 200): an iterated or Gaussian-sum update would go further.
+inside its 99 % interval at 60 s over the tests' 10 seeds of S-turns at
+30 deg but not over 20, 19.6 against 12.0-18.3; the EKF's 1,000 and 200): an iterated or Gaussian-sum update would go further.
 Drawn anew from P at each covariance step instead (``carry=False``, as
 before), the points carry only the first two moments from one step to the
 next: through a turn without fixes with the default 2 deg heading
@@ -97,9 +97,7 @@ class _Points:
     ``NavState.x``), their bias errors against the filter's estimates (``bias``: gyro then accelerometer,
     rows of 6), their last compensated increments (``prevs``) and whether they have any (``has_prev``),
     their errors of a held height and vertical velocity (``held``, or None), the noise propagated beside
-    them since their draw (``Pq``) and the covariance they gave (``P``)."""
-
-    __slots__ = ("xs", "bias", "prevs", "has_prev", "held", "Pq", "P")
+    them since their draw (``Pq``) and a copy of the covariance they gave (``P``)."""
 
     def __init__(self, xs, bias, prevs, has_prev, held):
         self.xs, self.bias, self.prevs, self.has_prev, self.held = xs, bias, prevs, has_prev, held
@@ -138,7 +136,8 @@ class LooseUKF(LooseEKF):
     carry : bool
         Carry the sigma points' solutions from one update to the next, the noise since their draw
         propagated beside them by the linear model (the default), or draw them anew from P at each
-        covariance step. A P set from outside is drawn from at the next step.
+        covariance step. A P changed from outside (set, or changed in place) is drawn from at the next
+        step.
 
     Attributes
     ----------
@@ -242,8 +241,8 @@ class LooseUKF(LooseEKF):
         qd = self._process_noise(T)
         hold = self.ins.hold_height
         pts = self._carried
-        if pts is None or not self.carry or pts.P is not self.P:
-            # new points (P set from outside since their draw counts as an update)
+        if pts is None or not self.carry or not np.array_equal(pts.P, self.P):
+            # new points (P changed from outside since the last step counts as an update)
             pts = self._draw(self.P if self.carry else self.P + 0.5 * qd)
         xs, prevs = pts.xs, pts.prevs
         k = xs.shape[0]
@@ -282,7 +281,8 @@ class LooseUKF(LooseEKF):
             P = cov + pts.Pq
         else:
             P = cov + 0.5 * qd
-        self.P = pts.P = 0.5 * (P + P.T)
+        self.P = 0.5 * (P + P.T)
+        pts.P = self.P.copy()
         self._carried = pts if self.carry else None
         self._steps, self._start = [], None
         self._acc[:] = 0.0
