@@ -756,9 +756,9 @@ def cmd_bench(args):
               "autopilot flying on its solution, against flying on the truth")
         f = res.flown_ftc
         print(f"A fault-tolerant law flying on it ({f['scenario']} -p control={f['control']} -p nav=ins, "
-              f"{f['simulated_s']:.0f} s simulated, {f['steps']} law steps): the chain {f['navigation_cpu_s']:.2f} s of "
-              f"{f['cpu_s']:.2f} s CPU, {100.0 * f['share']:.1f}% of the rest of the run (timed inside it: the "
-              f"wrapper's steps less the law's)")
+              f"{f['simulated_s']:.0f} s simulated, {f['steps']} law steps): the chain "
+              f"{f['navigation_cpu_s']:.2f} s of {f['cpu_s']:.2f} s CPU, {100.0 * f['share']:.1f}% of the rest of "
+              f"the run (timed inside it: the wrapper's steps less the law's)")
         return 0
 
     if args.ftc:

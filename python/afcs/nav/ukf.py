@@ -53,10 +53,11 @@ uncertainty of tens of degrees the prior through the turn is not Gaussian
 (a banana in velocity), the update's posterior is an approximation, and the
 filter stays over-confident for tens of seconds (mean NEES 23 at 10 s,
 inside its 99 % interval at 60 s over the tests' 10 seeds of S-turns at
-30 deg but not over 20, 19.6 against 12.0-18.3; the EKF's 1,000 and 200): an iterated or Gaussian-sum update would go further.
-Drawn anew from P at each covariance step instead (``carry=False``, as
-before), the points carry only the first two moments from one step to the
-next: through a turn without fixes with the default 2 deg heading
+30 deg but not over 20, 19.6 against 12.0-18.3; the EKF's 1,000 and 200):
+an iterated or Gaussian-sum update would go further. Drawn anew from P at
+each covariance step instead (``carry=False``, the filter before
+2026-12-21), the points carry only the first two moments from one step to
+the next: through a turn without fixes with the default 2 deg heading
 uncertainty the filter is then over-confident where the carried points are
 not (``tests/nav/test_loose_ukf.py``).
 """
