@@ -488,10 +488,10 @@ class Navigator(Law):
         measurements for the navigator (:class:`OnNavigation`)."""
         if not self._fast or self._latent:
             return None
-
         lost = [n for n in self.measures if at.get(n) is None]
         if lost:
-            raise ParameterError(f"the navigator's step and read needs {', '.join(lost)} in the caller's measurements")
+            raise ParameterError(f"the navigator's step and read needs {', '.join(lost)} in the caller's "
+                                 "measurements")
 
         def term(name):
             return f"v[{at[name]}]" if at.get(name) is not None else "0.0"
