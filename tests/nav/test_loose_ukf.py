@@ -197,7 +197,7 @@ def test_the_column_operations_give_each_solution_what_it_gives_alone(hold_heigh
         assert np.abs(xs[j, 6:10] - st.q).max() < 1e-14
 
 
-def _pair(hold_height=None, seconds=12.3):
+def _pair(hold_height=None, seconds=12.3, carry=True):
     """An EKF and a UKF at the same solution and covariance, correlated by a few aided seconds of flight."""
     ref = _Steady()
     s = LooseSettings()
@@ -218,7 +218,7 @@ def _pair(hold_height=None, seconds=12.3):
             for fix in gnss.due(t):
                 ekf.update(fix, gnss.measurement_noise(tr.lat, tr.h))
     ekf.propagate()
-    ukf = LooseUKF(ekf.state, "tactical", s, hold_height=hold_height)
+    ukf = LooseUKF(ekf.state, "tactical", s, hold_height=hold_height, carry=carry)
     ukf.ins.state, ukf.ins.prev = ekf.state.copy(), ekf.ins.prev
     ukf.P, ukf.gyro_bias, ukf.accel_bias = ekf.P.copy(), ekf.gyro_bias.copy(), ekf.accel_bias.copy()
     ukf._hist, ukf._ring, ukf._hist_dt = ekf._hist.copy(), ekf._ring.copy(), ekf._hist_dt
@@ -249,14 +249,18 @@ def test_on_a_linear_measurement_the_unscented_update_is_the_linear_one(hold_hei
     assert np.abs(ekf.gyro_bias - ukf.gyro_bias).max() < 1e-14
 
 
+@pytest.mark.parametrize("carry", [True, False])
 @pytest.mark.parametrize("hold_height", [None, 905.0])
-def test_at_small_errors_the_sigma_points_propagate_as_the_linear_model(hold_height):
+def test_at_small_errors_the_sigma_points_propagate_as_the_linear_model(hold_height, carry):
     """From the same covariance (aided, 2 deg heading), 10 s of the nonlinear propagation of the sigma points
     and of the EKF's ``Phi = I + F T + (F T)^2 / 2`` agree: each standard deviation within 0.1 % (measured:
-    5e-7 at most), each correlation within 1e-3 (measured: 1.1e-4, heading with east velocity). A sign or
+    4e-6 at most carried, 5e-7 drawn anew), each correlation within 1e-3 (measured: 1.1e-4, heading with
+    east velocity). A sign or
     frame slip in the sigma points' errors would show at order one. With a held height, the height and
-    vertical velocity's variances stay where they were, and their errors enter the rest, as the EKF's."""
-    ekf, ukf, imu, _, _, ref = _pair(hold_height)
+    vertical velocity's variances stay where they were, and their errors enter the rest, as the EKF's.
+    Both ways: the points carried through the 100 covariance steps (the noise beside them), and drawn anew
+    at each."""
+    ekf, ukf, imu, _, _, ref = _pair(hold_height, carry=carry)
     p0 = ekf.P.copy()
     dt = 1.0 / IMU_HZ
     for _ in range(int(10.0 * IMU_HZ)):
