@@ -276,6 +276,26 @@ class FTCBenchResult:
         return {"rows": self.rows}
 
 
+@contextlib.contextmanager
+def _timing(owner, name, record, clock=time.perf_counter, mark=None):
+    """Within the block, ``owner.name`` (a method) timed at each call: ``record(self, seconds)`` after it
+    returns; `mark` (:func:`afcs.laws.base.vector_step_of`'s decorator) keeps a vector step the step a
+    Simulation calls. The method is put back on leaving, however the block ends."""
+    inner = getattr(owner, name)
+
+    def timed(self, *args):
+        t0 = clock()
+        out = inner(self, *args)
+        record(self, clock() - t0)
+        return out
+
+    setattr(owner, name, mark(timed) if mark is not None else timed)
+    try:
+        yield
+    finally:
+        setattr(owner, name, inner)
+
+
 def bench_ftc(scenario="recover-rudder-runaway", duration=200.0, laws=("baseline", "andi", "indi")):
     """Run a RECOVER scenario with each law, timing every law step and the whole run.
 
@@ -296,21 +316,10 @@ def bench_ftc(scenario="recover-rudder-runaway", duration=200.0, laws=("baseline
     for law in laws:
         times = []
         cls = transport.Autopilot if law == "baseline" else ndi._FlightPathFTC
-        orig = cls.step
-
-        def timed(self, t, m, _orig=orig):
-            t0 = time.perf_counter()
-            out = _orig(self, t, m)
-            times.append(time.perf_counter() - t0)
-            return out
-
-        cls.step = timed
-        try:
+        with _timing(cls, "step", lambda self, dt: times.append(dt)):
             t0 = time.perf_counter()
             res = get_scenario(scenario).run(control=law, duration=duration)
             wall = time.perf_counter() - t0
-        finally:
-            cls.step = orig
         us = sorted(x * 1e6 for x in times)
         rows.append({"law": law, "scenario": scenario, "simulated_s": res.sim.t_end, "wall_s": wall,
                      "real_time_factor": res.sim.t_end / wall, "steps": len(us),
@@ -368,22 +377,12 @@ def _navigator_steps(imu_hz, seconds):
     from .nav.onboard import Navigator, NavSettings
     from .scenarios.ins import fly_profile
 
-    times, step = [], Navigator.step_vector
-
+    times = []
     # timed on the step the Simulation calls (the vector step), marked as standing for the same step; the
     # step's count (1: the reset's instant) and the navigator's fix and log periods say its kind
-    @vector_step_of(Navigator.step)
-    def timed(self, t, v):
-        t0 = time.perf_counter()
-        out = step(self, t, v)
-        times.append((self._k, self._every, self._log_every, time.perf_counter() - t0))
-        return out
-
-    Navigator.step_vector = timed
-    try:
+    with _timing(Navigator, "step_vector", lambda nav, dt: times.append((nav._k, nav._every, nav._log_every, dt)),
+                 mark=vector_step_of(Navigator.step)):
         fly_profile(NavSettings(imu_hz=imu_hz), seconds)
-    finally:
-        Navigator.step_vector = step
     kinds = {"plain": [], "log": [], "fix": []}
     for k, every, log_every, dt in times[1:]:
         kind = "fix" if every and (k - 1) % every == 0 else "log" if (k - 1) % log_every == 0 else "plain"
@@ -408,29 +407,19 @@ def _flown_ftc(seconds, scenario="recover-aileron-stuck", control="indi"):
     from .scenarios import get_scenario
 
     spent = {"wrapper": 0.0, "law": 0.0, "steps": 0}
-    clock, wrapper_step, law_step = time.process_time, OnNavigation.step_vector, ndi._FlightPathFTC.step
 
-    @vector_step_of(OnNavigation.step, per_instance=True)
-    def timed_wrapper(self, t, v):
-        t0 = clock()
-        out = wrapper_step(self, t, v)
-        spent["wrapper"] += clock() - t0
-        spent["steps"] += 1
-        return out
+    def add(key):
+        def record(_, dt):
+            spent[key] += dt
+            spent["steps"] += key == "wrapper"
+        return record
 
-    def timed_law(self, t, m):
-        t0 = clock()
-        out = law_step(self, t, m)
-        spent["law"] += clock() - t0
-        return out
-
-    OnNavigation.step_vector, ndi._FlightPathFTC.step = timed_wrapper, timed_law
-    try:
+    clock, mark = time.process_time, vector_step_of(OnNavigation.step, per_instance=True)
+    with _timing(OnNavigation, "step_vector", add("wrapper"), clock, mark), \
+            _timing(ndi._FlightPathFTC, "step", add("law"), clock):
         t0 = clock()
         res = get_scenario(scenario).run(control=control, nav="ins", duration=seconds)
         cpu = clock() - t0
-    finally:
-        OnNavigation.step_vector, ndi._FlightPathFTC.step = wrapper_step, law_step
     nav = spent["wrapper"] - spent["law"]
     return {"scenario": scenario, "control": control, "simulated_s": res.sim.t_end, "steps": spent["steps"],
             "cpu_s": cpu, "wrapper_cpu_s": spent["wrapper"], "law_cpu_s": spent["law"], "navigation_cpu_s": nav,

@@ -488,3 +488,11 @@ def test_a_brief_law_is_read_only_its_first_measurements_when_it_says_so():
     assert {len(v) for _, v in full.seen} == {len(v) for _, v in as_dict.seen} == {len(v) for _, v in sensed.seen} \
         == {4}
     assert any(v[0] != full.seen[0][1][0] for _, v in full.seen), "the height never moved: nothing compared"
+    # a count of its measurements, nothing else
+    from afcs.errors import ParameterError
+
+    for bad in (-1, 5, 2.0, True, float("nan"), "2"):
+        law = Brief()
+        law.brief_measures = bad
+        with pytest.raises(ParameterError, match="brief_measures"):
+            hover_simulation()[0].add_law(law)

@@ -417,7 +417,7 @@ class Navigator(Law):
         tt = t - self.t0
         q += v[6:15]
         q.append(tt)
-        q.append(self._satellites(tt, v))
+        q.append(self._satellites(tt, v[15]))
         code = self._run_queue()
         self.brief = self._k + 1 < self._due
         if code & 4:
@@ -497,9 +497,8 @@ class Navigator(Law):
             return f"v[{at[name]}]" if at.get(name) is not None else "0.0"
 
         mine = [term(n) for n in self.measures]
-        limit = mine[15]
-        # the satellites a fix may use: none in an outage (_satellites)
-        sats = f"(0.0 if gnss.in_outage(tt) else {limit})" if self.s.outages and self.gnss is not None else limit
+        # the satellites a fix may use: the limit read, or none in an outage where there are outages
+        sats = f"satellites(tt, {mine[15]})" if self.s.outages and self.gnss is not None else mine[15]
         src = "\n".join((
             "def read(t, v):",
             "    if nav._queue or nav._k < 1:",
@@ -517,14 +516,14 @@ class Navigator(Law):
             "    elif code & 3:",
             f"        nav._owed(tt, [{', '.join(mine)}], code)",
             "    return nav._outv, out"))
-        ns = {"nav": self, "kernel": kernels.onboard_step_read, "gnss": self.gnss}
+        ns = {"nav": self, "kernel": kernels.onboard_step_read, "satellites": self._satellites}
         exec(src, ns)  # noqa: S102 (our own source)
         return ns["read"]
 
-    def _satellites(self, tt, v):
-        """The satellites a fix at the run's time `tt` may use, from the step's measurements `v`: none in an
+    def _satellites(self, tt, limit):
+        """The satellites a fix at the run's time `tt` may use, of the `limit` the step measured: none in an
         outage."""
-        return 0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else v[15]
+        return 0.0 if self.s.outages and self.gnss is not None and self.gnss.in_outage(tt) else limit
 
     def _set_due(self, due):
         """The next step that owes something: `due`, or the next step whatever it is when a delayed fix may
@@ -653,7 +652,7 @@ class OnNavigation(Law):
         """The functions picking the navigator's measurements, the truth the substitution needs (a position
         not measured: 0, unused) and the law's measurements, each from the solution's values (s) or the
         measured ones (v): generated once (and again after a pickle, which cannot carry them)."""
-        at = {n: i for i, n in enumerate(self.measures)}
+        self._at = at = {n: i for i, n in enumerate(self.measures)}
         self._nav_values = itemgetter(*[at[n] for n in self.nav.measures])
         truth = [f"v[{at[n]}]" if n in at else "0.0" for n in ("lat", "lon", "h_ell", "h", "x", "y")]
         self._truth_values = eval("lambda v: (" + ", ".join(truth) + ")")  # noqa: S307 (our own source)
@@ -689,8 +688,7 @@ class OnNavigation(Law):
         navigator's rate (:meth:`Navigator.step_reader`); None otherwise."""
         if self.every != 1:
             return None
-        at = {n: i for i, n in enumerate(self.measures)}
-        return self.nav.step_reader({n: at.get(n) for n in (*self.nav.measures, "h", "x", "y")})
+        return self.nav.step_reader({n: self._at.get(n) for n in (*self.nav.measures, "h", "x", "y")})
 
     @property
     def events(self):

@@ -133,7 +133,7 @@ def _compiled_law_step(law, vector, meas, cmds, sensors):
     else:
         arg = ("[" + ", ".join(terms) + "]") if vector else ("{" + ", ".join(
             f"{n!r}: {t}" for n, t in zip(names, terms)) + "}")
-        brief = int(getattr(law, "brief_measures", 0) or 0)
+        brief = getattr(law, "brief_measures", 0)
         if vector and 0 < brief < len(terms):
             # a law that says its next step needs only its first measurements gets only those read
             arg = f"[{', '.join(terms[:brief])}] if law.brief else {arg}"
@@ -465,6 +465,12 @@ class Simulation:
             If `sensors` has no sensor for a signal the law measures.
         """
         div = self._law_divisor(law)
+        brief = getattr(law, "brief_measures", 0)
+        if isinstance(brief, bool) or not isinstance(brief, int) or not 0 <= brief <= len(law.measures):
+            from ..errors import ParameterError
+
+            raise ParameterError(f"law {type(law).__name__}: brief_measures {brief!r} is not a count of its "
+                                 f"{len(law.measures)} measurements")
         if sensors is not None:
             lost = sensors.missing(law.measures)
             if lost:
