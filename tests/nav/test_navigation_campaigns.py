@@ -83,3 +83,17 @@ def test_the_ukf_is_loosely_coupled_and_named_estimators_only():
         NavSettings(coupling="tight", estimator="ukf")
     with pytest.raises(ParameterError, match="'ekf' or 'ukf'"):
         NavSettings(estimator="particle")
+
+
+@pytest.mark.long
+def test_the_carried_ukf_is_consistent_on_jsbsims_truth_through_the_outage_and_after():
+    """ins-flight over ins-montecarlo's 20 seeds with the UKF: mean NEES inside its 99 % interval aided, at
+    the outage's end (after the turn without fixes) and 60 s after (the roll into the next turn), NIS too.
+    60 s after, it was 21.5 while the IMU took the trapezoid of the truth's samples (docs/campaigns.md)."""
+    from afcs.scenarios import get_scenario
+
+    sc = get_scenario("ins-flight")
+    rows = [{f"metric.{k}": v for k, v in sc.run(seed=seed, estimator="ukf").metrics.items()} for seed in range(20)]
+    c = consistency_table(pd.DataFrame(rows)).set_index("statistic")
+    assert set(c.index) == {"NEES at aided", "NEES at outage end", "NEES at after", "NIS of every fix"}
+    assert c["inside"].all(), c

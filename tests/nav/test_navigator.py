@@ -40,31 +40,66 @@ def _gravity_difference(lat, lon, h):
 
 
 def test_with_a_perfect_imu_the_ins_follows_jsbsim_but_for_its_gravity_model(perfect):
-    """Free inertial, exact increments of JSBSim's rates and specific force, 300 s with a 25 deg turn: the
-    INS parts from JSBSim only as the two gravity models do. JSBSim's J2 gravity has a north component
+    """Free inertial, exact increments of JSBSim's rates and specific force, 300 s with two turn entries:
+    the INS parts from JSBSim only as the two gravity models do. JSBSim's J2 gravity has a north component
     of -4.6e-5 m/s^2 on the geodetic vertical (a 1 arcsec deflection) and is 3.1e-5 m/s^2 stronger than
     normal gravity at 52 deg; the INS knows neither. So the north error follows the Schuler response to
-    that force, dg / ws^2 (1 - cos ws t) (2.04 m at 300 s), and the down error the vertical channel's
-    0.5 dg t^2 (1.39 m): within 10 % of both, with their signs. The east error stays small (the turn), the
-    attitude within 0.1 deg.
+    that force, dg / ws^2 (1 - cos ws t), and to the first interval's velocity error v0, v0 sin(ws t) / ws
+    (1.78 m at 300 s): within 3 % at 200 and 300 s, with its sign. The down error follows the vertical
+    channel's 0.5 dg t^2 + v0 t (1.40 m) within 10 %. The turns add nothing: the east error stays below
+    0.1 m and the attitude within 3e-5 rad of JSBSim's, because the samples are placed where JSBSim's
+    integrators apply them (:func:`afcs.nav.onboard.sample_weights`). Their trapezoid left the attitude
+    half a step's roll rate off (7e-4 rad at the first turn's 0.15 rad/s), 0.5 m of east error and 0.27 m
+    of north error at 200 s.
 
     The first interval's velocity error is below 1.5 mm/s: it was 4.1 mm/s while that interval took half
     of the specific force JSBSim reports at the initial condition, which is the IC's evaluation (0.25
     m/s^2 off), not the first step's (measured now 1.0 mm/s)."""
     df = perfect
-    assert df["phi"].abs().max() > math.radians(20.0)                       # the turn was flown
+    assert df["p"].abs().max() > 0.1 and df["phi"].abs().max() > math.radians(20.0)     # the turns were flown
     assert df["nav_err_v"].iloc[1] < 1.5e-3
-    first = df.iloc[0]
+    first, after = df.iloc[0], df.iloc[1]
     dg = _gravity_difference(first["nav_lat"], first["nav_lon"], first["nav_h"])
     assert -6e-5 < dg[1] < -3e-5 and 2e-5 < -dg[2] < 4e-5                     # the models' difference
-    end = df.iloc[(df["t"] - 300.0).abs().argmin()]
+    v0n, v0d = after["nav_vn"] - after["vn"], after["nav_vd"] - after["vd"]
     ws = math.sqrt(9.81 / 6.37e6)
-    north = -dg[1] / ws ** 2 * (1.0 - math.cos(ws * end["t"]))
-    down = -0.5 * -dg[2] * end["t"] ** 2             # stronger true gravity: the INS stays high
-    assert end["nav_err_n"] == pytest.approx(north, rel=0.1)
-    assert end["nav_err_d"] == pytest.approx(down, rel=0.1)
-    assert df["nav_err_e"].abs().max() < 0.5
-    assert df["nav_err_att"].max() < math.radians(0.1)
+    for t in (200.0, 300.0):
+        at = df.iloc[(df["t"] - t).abs().argmin()]
+        north = -dg[1] / ws ** 2 * (1.0 - math.cos(ws * at["t"])) + v0n * math.sin(ws * at["t"]) / ws
+        assert at["nav_err_n"] == pytest.approx(north, rel=0.03)
+    down = -0.5 * -dg[2] * at["t"] ** 2 + v0d * at["t"]          # stronger true gravity: the INS stays high
+    assert at["nav_err_d"] == pytest.approx(down, rel=0.1)
+    assert df["nav_err_e"].abs().max() < 0.1
+    assert df["nav_err_att"].max() < 3e-5
+
+
+def test_the_samples_are_placed_by_jsbsims_integrators():
+    """The end's weight in an interval's mean: the rates shifted by their integrator's lag, the forces one
+    step the other way less theirs (1/2 - d / T); the trapezoid without the run's settings; methods it
+    does not know refused by name. Flown under Adams-Bashforth 3 for the attitude (the coupled CH-47's),
+    whose rate leads Euler's by half a step, the attitude still follows JSBSim's through the first turn."""
+    from afcs.nav.onboard import SAMPLING, sample_weights
+
+    def weights(dt, rot, trans, imu_dt):
+        return sample_weights(dict(zip(SAMPLING, (dt, rot, trans))), imu_dt)
+
+    assert weights(1 / 120, 1, 3, 1 / 40) == pytest.approx([1 / 3] * 3 + [5 / 6] * 3)     # the defaults
+    assert weights(1 / 120, 1, 3, 1 / 120) == pytest.approx([0.0] * 3 + [1.5] * 3)        # Euler, AB2 itself
+    assert weights(1 / 400, 4, 4, 1 / 100) == pytest.approx([0.5] * 3 + [0.75] * 3)
+    assert weights(1 / 120, 2, 1, 1 / 120) == pytest.approx([-0.5] * 3 + [1.0] * 3)
+    assert list(sample_weights({}, 0.025)) == [0.5] * 6
+    with pytest.raises(AfcsError, match="attitude with method 0"):
+        weights(1 / 120, 0, 3, 1 / 40)
+    with pytest.raises(AfcsError, match="velocity with method 6"):
+        weights(1 / 120, 1, 6, 1 / 40)
+    from afcs.scenarios.ins import profile_simulation
+
+    sim = profile_simulation(NavSettings(imu=GRADES["navigation"].scaled(0.0), gnss=None, initial_errors=False,
+                                         log_hz=None), 150.0)
+    sim.fdm["simulation/integrator/position/rotational"] = 4
+    df = sim.run(150.0, record_hz=10.0).timeseries
+    assert df["p"].abs().max() > 0.1                                       # the roll into the turn
+    assert df["nav_err_att"].max() < 3e-5
 
 
 def test_aided_a_tactical_ins_stays_inside_its_bounds_and_an_outage_grows_and_recovers():

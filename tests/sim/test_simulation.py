@@ -496,3 +496,39 @@ def test_a_brief_law_is_read_only_its_first_measurements_when_it_says_so():
         law.brief_measures = bad
         with pytest.raises(ParameterError, match="brief_measures"):
             hover_simulation()[0].add_law(law)
+
+
+def test_a_law_is_given_its_reset_measures_at_its_reset_only():
+    """reset_measures are read once, when the law is reset (its first add after the trim, and each
+    reset), beside its measurements, and never in a step; a name also measured keeps the sensors' value.
+    Bad names are refused when the law is added."""
+    from afcs.errors import ParameterError, PropertyError
+    from afcs.laws.base import Law
+    from afcs.scenarios.qballx4 import hover_simulation
+    from afcs.sim.sensors import SensorGroup, SensorSpec, SensorSuite
+
+    class Once(Law):
+        rate_hz, measures, reset_measures = 100.0, ("h",), ("simulation/dt", "simulation/integrator/rate/translational",
+                                                           "h")
+
+        def reset(self, t0, m):
+            self.at_reset, self.steps = dict(m), []
+
+        def step(self, t, m):
+            self.steps.append(dict(m))
+            return {}
+
+    sim, _ = hover_simulation()
+    law = sim.add_law(Once())
+    biased = sim.add_law(Once(), sensors=SensorSuite([SensorGroup("h", {"h": SensorSpec(bias=0.5)})]))
+    sim.run(0.05)
+    assert law.at_reset["simulation/dt"] == pytest.approx(sim.dt) and law.at_reset[
+        "simulation/integrator/rate/translational"] == 3.0                      # JSBSim's default, AB2
+    assert biased.at_reset["h"] == pytest.approx(law.at_reset["h"] + 0.5)       # the measured one
+    assert len(law.steps) == 6 and all(set(m) == {"h"} for m in law.steps)
+    for bad, err in (("simulation/dt", ParameterError), ((1.0,), ParameterError), (("no/such-property",),
+                                                                                    PropertyError)):
+        one = Once()
+        one.reset_measures = bad
+        with pytest.raises(err):
+            hover_simulation()[0].add_law(one)

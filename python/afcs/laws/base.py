@@ -29,6 +29,11 @@ class Law:
         those before such a step, and hands ``step_vector`` a shorter sequence; a caller that gives
         the whole sequence anyway is not wrong, only slower. A law flown through sensors is read in
         full at every step (its sensors measure every signal).
+    reset_measures : tuple of str
+        Names (signals or JSBSim properties) read once, when the law is reset, and given to
+        :meth:`reset` beside its measurements, never to :meth:`step`: settings of the run it may
+        need and no step does (JSBSim's time step and integrators: :class:`afcs.nav.onboard.Navigator`).
+        Not through sensors; a name also in :attr:`measures` keeps its measured value.
     brief : bool
         Set by the law after each step: whether its next step needs only its first
         :attr:`brief_measures` measurements; set back to False by its :meth:`reset` (the
@@ -40,6 +45,7 @@ class Law:
     commands: tuple = ()
     logs: tuple = ()
     brief_measures: int = 0
+    reset_measures: tuple = ()
     brief: bool = False
 
     def reset(self, t0, measurements):

@@ -786,10 +786,11 @@ def compensated(x, inc, gb, ab, dt, out):
 
 @jit
 def interval_mean(wf, first):
-    """The interval's mean rate and force (6) from the truth at its end (row 0 of `wf`) and start (row 1):
-    trapezoidal, but on the first interval the force at its end only. The specific force JSBSim reports at
-    the initial condition is the IC's evaluation (engines before their first update: 0.25 m/s^2 off on the
-    B747RECOVER's trim), not the force of the first step, and its half would put 3 mm/s into the velocity."""
+    """The interval's mean rate and force (6) from the truth at its end (row 0 of `wf`) and start (row 1),
+    the end weighted by row 2 (:func:`afcs.nav.onboard.sample_weights`), but on the first interval the
+    force at its end only. The specific force JSBSim reports at the initial condition is the IC's
+    evaluation (engines before their first update: 0.25 m/s^2 off on the B747RECOVER's trim), not the
+    force of the first step, and its half would put 3 mm/s into the velocity."""
     w, f = _interval_mean6(wf, first)
     return np.array([w[0], w[1], w[2], f[0], f[1], f[2]])
 
@@ -797,10 +798,11 @@ def interval_mean(wf, first):
 @jit
 def _interval_mean6(wf, first):
     """:func:`interval_mean` as two tuples, rate and force."""
-    w = (0.5 * (wf[0, 0] + wf[1, 0]), 0.5 * (wf[0, 1] + wf[1, 1]), 0.5 * (wf[0, 2] + wf[1, 2]))
+    e, s, c = wf[0], wf[1], wf[2]
+    w = (s[0] + c[0] * (e[0] - s[0]), s[1] + c[1] * (e[1] - s[1]), s[2] + c[2] * (e[2] - s[2]))
     if first:
-        return w, (wf[0, 3], wf[0, 4], wf[0, 5])
-    return w, (0.5 * (wf[0, 3] + wf[1, 3]), 0.5 * (wf[0, 4] + wf[1, 4]), 0.5 * (wf[0, 5] + wf[1, 5]))
+        return w, (e[3], e[4], e[5])
+    return w, (s[3] + c[3] * (e[3] - s[3]), s[4] + c[4] * (e[4] - s[4]), s[5] + c[5] * (e[5] - s[5]))
 
 
 @jit
@@ -809,7 +811,7 @@ def onboard_step(mats, biases, states, ps, ndraw_g, z, lever, wf, first, x, prev
     """One IMU interval of the onboard chain (:class:`afcs.nav.onboard.Navigator` on a LooseEKF), in place.
 
     `wf` holds the truth's rate and force at the interval's end (row 0) and start (row 1), averaged by
-    :func:`interval_mean`. The lever arm (``lever = (r, omega_prev, has_lever, has_prev)``) moves the force to the IMU;
+    :func:`interval_mean` with the end's weights (row 2). The lever arm (``lever = (r, omega_prev, has_lever, has_prev)``) moves the force to the IMU;
     the IMU samples its increments (`inc`, 6); the filter predicts, and propagates its covariance when
     `cov_dt` has run; `out` receives :func:`compensated` (with `sensors`: an interval whose sensors no one
     reads leaves it). ``flags = (has_prev, coning, hold)`` of the INS.
@@ -883,7 +885,7 @@ def onboard_interval(buf, ints, z, lat, lon, h, vn, ve, vd, phi, theta, psi, tt,
         if zk >= z.shape[0]:
             return -1
         o = ints[_WF]
-        wf = buf[o:o + 12].reshape((2, 6))
+        wf = buf[o:o + 18].reshape((3, 6))
         wf[1, :] = wf[0, :]
         wf[0, 0], wf[0, 1], wf[0, 2], wf[0, 3], wf[0, 4], wf[0, 5] = w0, w1, w2, f0, f1, f2
         rows = ints[PK_ROWS]

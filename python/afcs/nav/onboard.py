@@ -143,6 +143,75 @@ class NavSettings:
 GYRO_OUTPUTS = ("sensors/imu/gyro-x-rad_sec", "sensors/imu/gyro-y-rad_sec", "sensors/imu/gyro-z-rad_sec")
 TRACKING_LIMIT = "sensors/gnss/tracking-limit"
 
+#: What a Navigator reads of the run when it is reset (:attr:`afcs.laws.Law.reset_measures`): JSBSim's
+#: step and the integrators of its attitude and velocity, which say where the truth's samples lie in time.
+SAMPLING = ("simulation/dt", "simulation/integrator/position/rotational", "simulation/integrator/rate/translational")
+
+#: JSBSim's integrators (``FGPropagate::eIntegrateType``) by code, and how far (in JSBSim steps) the
+#: derivative each applies over a step lies behind the step's midpoint: rectangular Euler applies the one
+#: at the step's start (half a step behind), JSBSim's trapezoidal the mean of that and the one before (a
+#: whole step), the Adams-Bashforth methods extrapolate to the midpoint (none). The attitude's may also be
+#: Buss's first-order (at the start) or second-order method or the local linearisation (midpoint).
+_VELOCITY_LAG = {1: ("rectangular Euler", 0.5), 2: ("trapezoidal", 1.0), 3: ("Adams-Bashforth 2", 0.0),
+                 4: ("Adams-Bashforth 3", 0.0), 5: ("Adams-Bashforth 4", 0.0), 9: ("Adams-Bashforth 5", 0.0)}
+_ATTITUDE_LAG = {**_VELOCITY_LAG, 6: ("Buss 1", 0.5), 7: ("Buss 2", 0.0), 8: ("local linearisation", 0.0)}
+
+
+def sample_weights(m, imu_dt):
+    """The weights of a Navigator's truth samples at an IMU interval's end: the interval's mean rate and
+    force are ``w * end + (1 - w) * start`` (6: the three rates' weight, then the three forces').
+
+    A sample's increment is what JSBSim's own integration moved over the interval. Its attitude advances
+    by the rate its rotational-position integrator applies (rectangular Euler by default: the rate at
+    each step's start), its inertial velocity by the force its translational-rate integrator applies
+    (Adams-Bashforth 2 by default: the force extrapolated to each step's midpoint), and the specific
+    force it reports after a step is the one it applied from the step's start. Against the trapezoid of
+    the samples (``w = 1/2``) the attitude follows the rates `lag` steps late (its integrator's lag), the
+    velocity the forces one step early less its integrator's lag; a shift ``d = lag * dt`` over an
+    interval `T` moves the end's weight to ``1/2 - d / T``, and the shifted means sum over the intervals
+    to JSBSim's own sums. Free inertial on the B747RECOVER's profile with a perfect 40 Hz IMU (300 s, two
+    turn entries) the attitude then follows JSBSim's to 1.2e-5 rad (3e-7 at 120 Hz), where the
+    trapezoid left half a step of the roll rate, 6e-4 rad at the first turn's 0.15 rad/s, and the
+    position error is the gravity models' (tests/nav/test_navigator.py).
+
+    JSBSim's velocity is consistent with its attitude only under an Adams-Bashforth translational
+    integrator: under rectangular Euler or trapezoidal it rotates each step's force by an attitude the
+    rotational integrator has moved on from, an error of its own no increment removes.
+
+    Parameters
+    ----------
+    m : dict
+        The reset's measurements, with :data:`SAMPLING`'s names; without them the samples are taken as
+        exact ends of the interval (the trapezoid: an analytic truth, a hand-made measurement).
+    imu_dt : float
+        The IMU interval, s.
+
+    Returns
+    -------
+    numpy.ndarray
+        6 end weights.
+
+    Raises
+    ------
+    afcs.AfcsError
+        If JSBSim integrates with a method whose samples are not placed here (none; Buss and the local
+        linearisation for the velocity, which JSBSim offers only for the attitude).
+    """
+    w = np.full(6, 0.5)
+    if any(n not in m for n in SAMPLING):
+        return w
+    dt = float(m[SAMPLING[0]])
+    lags = []
+    for name, what, table in zip(SAMPLING[1:], ("attitude", "velocity"), (_ATTITUDE_LAG, _VELOCITY_LAG)):
+        code = int(round(m[name]))
+        if code not in table:
+            raise AfcsError(f"JSBSim integrates the {what} with method {code} ({name}): a Navigator places its "
+                            f"samples for {', '.join(f'{k} ({v[0]})' for k, v in sorted(table.items()))}")
+        lags.append(table[code][1])
+    w[0:3] = 0.5 - lags[0] * dt / imu_dt
+    w[3:6] = 0.5 - (lags[1] - 1.0) * dt / imu_dt
+    return w
+
 
 class NavStats:
     """Running summaries of a Navigator's errors against the truth, for runs whose recorder does not keep
@@ -217,6 +286,7 @@ class Navigator(Law):
     commands = ()
     logs = NAV_LOGS
     brief_measures = 6
+    reset_measures = SAMPLING
 
     def __init__(self, settings=None, duration=None):
         self.s = settings or NavSettings()
@@ -274,9 +344,11 @@ class Navigator(Law):
                 LooseEKF(start, s.imu, s.filter)
         self._k = 0
         self.brief = False
-        # the truth's rate and force at the interval's end (row 0) and start (row 1)
-        self._wf = np.zeros((2, 6))
+        # the truth's rate and force at the interval's end (row 0) and start (row 1), and the end's weight
+        # in their mean (row 2: where JSBSim's integration puts the samples)
+        self._wf = np.zeros((3, 6))
         self._wf[0] = [m[k] for k in _WF]
+        self._wf[2] = sample_weights(m, 1.0 / s.imu_hz)
         self._inc, self._sensors = np.zeros(6), np.zeros(6)
         self._sensors[:] = self._wf[0]
         self._stats = NavStats()
@@ -604,6 +676,7 @@ class Navigator(Law):
 _WF = (*GYRO_OUTPUTS, "fx_cg", "fy_cg", "fz_cg")
 
 
+
 #: What a law flying on the navigation solution reads from it instead of the truth: position (geodetic,
 #: and north/east of the start moved by the INS's position error), velocity, attitude, body rates and
 #: specific force (the compensated gyros and accelerometers), and the height above ground moved by the
@@ -642,6 +715,7 @@ class OnNavigation(Law):
         nb = navigator.brief_measures
         self.measures = tuple(dict.fromkeys((*navigator.measures[:nb], *own, *navigator.measures[nb:], "h")))
         self.brief_measures = nb if self.every > 1 else 0
+        self.reset_measures = tuple(dict.fromkeys((*getattr(law, "reset_measures", ()), *navigator.reset_measures)))
         self.brief = False
         self.commands = law.commands
         self.logs = tuple(law.logs) + tuple(navigator.logs)
@@ -710,7 +784,8 @@ class OnNavigation(Law):
         self._k = 0
         self._last = None
         self.brief = False
-        self.law.reset(t0, self._substitute(m))
+        self.law.reset(t0, {**{n: m[n] for n in getattr(self.law, "reset_measures", ()) if n in m},
+                            **self._substitute(m)})
 
     def step(self, t, m):
         return dict(zip(self.commands + self.logs, self.step_vector(t, [m[n] for n in self.measures])))

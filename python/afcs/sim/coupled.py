@@ -36,6 +36,7 @@ import pandas as pd
 from .. import earth
 from ..errors import AfcsError
 from ..units import FT, LBF
+from .simulation import law_reset_measures
 from ..model.slings import BREAKING_TENSION, flat_sling_function, sling_function
 from .conditions import AttitudeLimit
 
@@ -297,7 +298,8 @@ class CoupledSimulation:
         div = sim._law_divisor(law)
         meas = [sim._bind(n) for n in law.measures]
         cmds = [sim._bind(n) for n in law.commands]
-        self._laws.append((law, div, meas, cmds))
+        once = [sim._bind(n) for n in law_reset_measures(law)]
+        self._laws.append((law, div, meas, cmds, once))
         return law
 
     def release(self, hook):
@@ -381,8 +383,8 @@ class CoupledSimulation:
                 if coupled is not None:
                     coupled(self)
             self._started = True
-            for law, _, meas, _ in self._laws:
-                law.reset(self.t, {b.name: b.read() for b in meas})
+            for law, _, meas, _, once in self._laws:
+                law.reset(self.t, {b.name: b.read() for b in (*once, *meas)})
         checks = self._checks()
         watch = [w for _, ws, _ in checks for w in ws]
         f = self.heli.fdm
@@ -393,7 +395,7 @@ class CoupledSimulation:
                     break
                 while pending and pending[0][0] <= t + 0.5 * self.dt:
                     pending.pop(0)[1](self)
-                for law, div, meas, cmds in self._laws:
+                for law, div, meas, cmds, _ in self._laws:
                     if k % div == 0:
                         out = law.step(t, {b.name: b.read() for b in meas})
                         for b in cmds:

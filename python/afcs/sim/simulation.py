@@ -113,6 +113,22 @@ def _vector_step(law):
     return all(tuple(getattr(law, a)) == tuple(getattr(owner, a)) for a in ("measures", "commands", "logs"))
 
 
+def law_reset_measures(law):
+    """A law's :attr:`~afcs.laws.Law.reset_measures` (a tuple of names; none when it has none).
+
+    Raises
+    ------
+    afcs.ParameterError
+        If they are not a sequence of names.
+    """
+    names = getattr(law, "reset_measures", ())
+    if isinstance(names, str) or not all(isinstance(n, str) for n in names):
+        from ..errors import ParameterError
+
+        raise ParameterError(f"law {type(law).__name__}: reset_measures {names!r} is not a sequence of names")
+    return tuple(names)
+
+
 def _compiled_law_step(law, vector, meas, cmds, sensors):
     """A function of `t` that steps `law` on its measurements and writes its commands; returns its result.
 
@@ -480,6 +496,8 @@ class Simulation:
                                      f"measures (sensors: {', '.join(g.name for g in sensors.groups) or 'none'})")
             sensors.bind(tuple(law.measures), law.rate_hz)
         meas = [self._bind(n) for n in law.measures]
+        for n in law_reset_measures(law):
+            self._bind(n)
         cmds = []
         for n in law.commands:
             b = self._bind(n)
@@ -488,16 +506,16 @@ class Simulation:
             cmds.append(b)
         self._laws.append((law, div, meas, cmds, sensors))
         if self._initialized:
-            law.reset(self.fdm.get_sim_time(), self._first_measurements(meas, sensors))
+            law.reset(self.fdm.get_sim_time(), self._first_measurements(law, meas, sensors))
         return law
 
-    @staticmethod
-    def _first_measurements(meas, sensors):
+    def _first_measurements(self, law, meas, sensors):
+        """What `law`'s reset is given: its measurements (through its sensors) and its reset_measures."""
         values = [b.read() for b in meas]
         if sensors is not None:
             sensors.reset(values)
             values = sensors.measure(values)
-        return dict(zip((b.name for b in meas), values))
+        return {**{n: self._bind(n).read() for n in law_reset_measures(law)}, **dict(zip((b.name for b in meas), values))}
 
     def reader(self, names):
         """A callable returning the current SI values of `names` (signals or property paths) as a list.
@@ -613,7 +631,7 @@ class Simulation:
             if b.signal is not None and b.signal.origin:
                 b.offset = -b.get() * b.scale
         for law, _, meas, _, sensors in self._laws:
-            law.reset(f.get_sim_time(), self._first_measurements(meas, sensors))
+            law.reset(f.get_sim_time(), self._first_measurements(law, meas, sensors))
 
     def describe(self):
         """What this simulation flies, in a line: vehicle, laws, and the events still to come.
