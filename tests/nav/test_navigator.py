@@ -44,7 +44,7 @@ def test_with_a_perfect_imu_the_ins_follows_jsbsim_but_for_its_gravity_model(per
     the INS parts from JSBSim only as the two gravity models do. JSBSim's J2 gravity has a north component
     of -4.6e-5 m/s^2 on the geodetic vertical (a 1 arcsec deflection) and is 3.1e-5 m/s^2 stronger than
     normal gravity at 52 deg; the INS knows neither. So the north error follows the Schuler response to
-    that force, dg / ws^2 (1 - cos ws t), and to the first interval's velocity error v0, v0 sin(ws t) / ws
+    that force, dg / ws^2 (1 - cos ws t), and to the velocity error v0 at the first record (0.1 s), v0 sin(ws t) / ws
     (1.78 m at 300 s): within 3 % at 200 and 300 s, with its sign. The down error follows the vertical
     channel's 0.5 dg t^2 + v0 t (1.40 m) within 10 %. The turns add nothing: the east error stays below
     0.1 m and the attitude within 3e-5 rad of JSBSim's, because the samples are placed where JSBSim's
@@ -75,9 +75,10 @@ def test_with_a_perfect_imu_the_ins_follows_jsbsim_but_for_its_gravity_model(per
 
 def test_the_samples_are_placed_by_jsbsims_integrators():
     """The end's weight in an interval's mean: the rates shifted by their integrator's lag, the forces one
-    step the other way less theirs (1/2 - d / T); the trapezoid without the run's settings; methods it
-    does not know refused by name. Flown under Adams-Bashforth 3 for the attitude (the coupled CH-47's),
-    whose rate leads Euler's by half a step, the attitude still follows JSBSim's through the first turn."""
+    step the other way less theirs (1/2 - d / T); the trapezoid without the run's settings; some of them,
+    or methods it does not know, refused by name. Flown under JSBSim's trapezoidal attitude integrator,
+    whose rate lags a whole step (the trapezoid of the samples is then 1.4e-3 rad off through the first
+    turn), the attitude still follows JSBSim's: the run's settings reached the Navigator."""
     from afcs.nav.onboard import SAMPLING, sample_weights
 
     def weights(dt, rot, trans, imu_dt):
@@ -88,15 +89,19 @@ def test_the_samples_are_placed_by_jsbsims_integrators():
     assert weights(1 / 400, 4, 4, 1 / 100) == pytest.approx([0.5] * 3 + [0.75] * 3)
     assert weights(1 / 120, 2, 1, 1 / 120) == pytest.approx([-0.5] * 3 + [1.0] * 3)
     assert list(sample_weights({}, 0.025)) == [0.5] * 6
-    with pytest.raises(AfcsError, match="attitude with method 0"):
+    with pytest.raises(AfcsError, match=r"attitude with method 0 \(none"):
         weights(1 / 120, 0, 3, 1 / 40)
-    with pytest.raises(AfcsError, match="velocity with method 6"):
+    with pytest.raises(AfcsError, match=r"velocity with method 6 \(Buss 1, for the attitude only"):
         weights(1 / 120, 1, 6, 1 / 40)
+    with pytest.raises(AfcsError, match="method nan"):
+        weights(1 / 120, math.nan, 3, 1 / 40)
+    with pytest.raises(ParameterError, match="all of them or none"):
+        sample_weights({SAMPLING[0]: 1 / 120}, 0.025)
     from afcs.scenarios.ins import profile_simulation
 
     sim = profile_simulation(NavSettings(imu=GRADES["navigation"].scaled(0.0), gnss=None, initial_errors=False,
                                          log_hz=None), 150.0)
-    sim.fdm["simulation/integrator/position/rotational"] = 4
+    sim.fdm["simulation/integrator/position/rotational"] = 2
     df = sim.run(150.0, record_hz=10.0).timeseries
     assert df["p"].abs().max() > 0.1                                       # the roll into the turn
     assert df["nav_err_att"].max() < 3e-5
@@ -269,7 +274,10 @@ def test_a_copied_navigator_flies_on_as_the_original(copy):
                 "fz_cg": -9.8, "sensors/gnss/tracking-limit": 12.0}
     nav = Navigator(NavSettings(imu="consumer", imu_hz=40.0, seed=2))
     assert nav.ekf is None and nav.imu is None      # before the reset (a scenario may ask)
-    nav.reset(0.0, truth(0))
+    from afcs.nav.onboard import SAMPLING
+
+    nav.reset(0.0, truth(0) | dict(zip(SAMPLING, (1 / 120, 1.0, 3.0))))     # JSBSim's defaults: weights kept
+    assert list(nav._wf[2]) == pytest.approx([1 / 3] * 3 + [5 / 6] * 3)
     for k in range(1, 63):                  # 2 steps queued past the last log
         nav.step(k / 40.0, truth(k))
     assert nav._queue
@@ -279,6 +287,7 @@ def test_a_copied_navigator_flies_on_as_the_original(copy):
         a, b = nav.step(k / 40.0, truth(k)), twin.step(k / 40.0, truth(k))
         assert list(a) == list(b) and np.array_equal(list(a.values()), list(b.values()), equal_nan=True), k
     assert np.array_equal(nav.ekf.state.x, twin.ekf.state.x) and np.array_equal(nav.ekf.P, twin.ekf.P)
+    assert np.array_equal(twin._wf, nav._wf) and twin._wf.base is twin._buf
 
 
 @pytest.mark.parametrize("imu_hz, flown", [(40.0, False), (120.0, True)])

@@ -499,9 +499,9 @@ def test_a_brief_law_is_read_only_its_first_measurements_when_it_says_so():
 
 
 def test_a_law_is_given_its_reset_measures_at_its_reset_only():
-    """reset_measures are read once, when the law is reset (its first add after the trim, and each
-    reset), beside its measurements, and never in a step; a name also measured keeps the sensors' value.
-    Bad names are refused when the law is added."""
+    """reset_measures are read once, when the law is reset (at the run's start, or when it is added to a
+    run under way), beside its measurements, and never in a step; a name also measured keeps the
+    sensors' value. Bad names are refused when the law is added."""
     from afcs.errors import ParameterError, PropertyError
     from afcs.laws.base import Law
     from afcs.scenarios.qballx4 import hover_simulation
@@ -526,9 +526,14 @@ def test_a_law_is_given_its_reset_measures_at_its_reset_only():
         "simulation/integrator/rate/translational"] == 3.0                      # JSBSim's default, AB2
     assert biased.at_reset["h"] == pytest.approx(law.at_reset["h"] + 0.5)       # the measured one
     assert len(law.steps) == 6 and all(set(m) == {"h"} for m in law.steps)
-    for bad, err in (("simulation/dt", ParameterError), ((1.0,), ParameterError), (("no/such-property",),
-                                                                                    PropertyError)):
+    # added to a run under way, it is reset at once, on the settings of that moment
+    sim.fdm["simulation/integrator/rate/translational"] = 4
+    late = sim.add_law(Once())
+    assert late.at_reset["simulation/integrator/rate/translational"] == 4.0 and not late.steps
+    for bad, err, match in (("simulation/dt", ParameterError, "not a sequence of names"),
+                            ((1.0,), ParameterError, "not a sequence of names"),
+                            (("no/such-property",), PropertyError, "no/such-property")):
         one = Once()
         one.reset_measures = bad
-        with pytest.raises(err):
+        with pytest.raises(err, match=match):
             hover_simulation()[0].add_law(one)

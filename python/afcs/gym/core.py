@@ -139,10 +139,11 @@ class _Residual(Law):
     """A baseline law with the agent's action added to its commands (then bounded as the commands are)."""
 
     def __init__(self, base, names, action, low, high):
-        from ..sim.simulation import _vector_step
+        from ..sim.simulation import _vector_step, law_reset_measures
 
         self.base, self._action = base, action
         self.measures, self.commands, self.logs = tuple(base.measures), tuple(base.commands), tuple(base.logs)
+        self.reset_measures = law_reset_measures(base)
         self.rate_hz = base.rate_hz
         self._index = [(self.commands.index(n), k, float(low[k]), float(high[k]))
                        for k, n in enumerate(names) if n in self.commands]

@@ -6,9 +6,10 @@ attitude, the body's inertial rates and the specific force at the centre of
 mass), samples an IMU and a GNSS receiver from it, runs the filter and logs
 its solution, its errors against the truth and its 1-sigma bounds.
 
-The IMU increments are the trapezoidal integrals of the truth over each
-step (its two ends): with a perfect IMU the INS then follows JSBSim's own
-integration to the errors measured in tests/nav/test_navigator.py.
+The IMU increments are the means of the truth's samples at each interval's
+two ends, weighted where JSBSim's integrators apply them
+(:func:`sample_weights`): with a perfect IMU the INS then follows JSBSim's
+own integration to the errors measured in tests/nav/test_navigator.py.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ import numpy as np
 
 from ..errors import AfcsError, ParameterError
 from ..laws.base import Law, vector_step_of
+from ..sim.simulation import law_reset_measures
 from ..validation import check_numbers
 from . import kernels
 from .ekf import LooseEKF, LooseSettings, perturbed
@@ -155,6 +157,9 @@ SAMPLING = ("simulation/dt", "simulation/integrator/position/rotational", "simul
 _VELOCITY_LAG = {1: ("rectangular Euler", 0.5), 2: ("trapezoidal", 1.0), 3: ("Adams-Bashforth 2", 0.0),
                  4: ("Adams-Bashforth 3", 0.0), 5: ("Adams-Bashforth 4", 0.0), 9: ("Adams-Bashforth 5", 0.0)}
 _ATTITUDE_LAG = {**_VELOCITY_LAG, 6: ("Buss 1", 0.5), 7: ("Buss 2", 0.0), 8: ("local linearisation", 0.0)}
+#: The methods neither table has, by name, for a refusal.
+_UNPLACED = {0: "none", 6: "Buss 1, for the attitude only", 7: "Buss 2, for the attitude only",
+             8: "local linearisation, for the attitude only"}
 
 
 def sample_weights(m, imu_dt):
@@ -167,11 +172,12 @@ def sample_weights(m, imu_dt):
     (Adams-Bashforth 2 by default: the force extrapolated to each step's midpoint), and the specific
     force it reports after a step is the one it applied from the step's start. Against the trapezoid of
     the samples (``w = 1/2``) the attitude follows the rates `lag` steps late (its integrator's lag), the
-    velocity the forces one step early less its integrator's lag; a shift ``d = lag * dt`` over an
-    interval `T` moves the end's weight to ``1/2 - d / T``, and the shifted means sum over the intervals
-    to JSBSim's own sums. Free inertial on the B747RECOVER's profile with a perfect 40 Hz IMU (300 s, two
+    velocity the forces one step early less its integrator's lag. A delay `d` of what the truth follows
+    behind the samples (``d = lag * dt`` for the rates, ``(lag - 1) * dt`` for the forces: negative, an
+    advance, under Adams-Bashforth) over an interval `T` moves the end's weight to ``1/2 - d / T``, and
+    the shifted means sum over the intervals to JSBSim's own sums. Free inertial on the B747RECOVER's profile with a perfect 40 Hz IMU (300 s, two
     turn entries) the attitude then follows JSBSim's to 1.2e-5 rad (3e-7 at 120 Hz), where the
-    trapezoid left half a step of the roll rate, 6e-4 rad at the first turn's 0.15 rad/s, and the
+    trapezoid left half a step of the roll rate, 7e-4 rad at the first turn's 0.15 rad/s, and the
     position error is the gravity models' (tests/nav/test_navigator.py).
 
     JSBSim's velocity is consistent with its attitude only under an Adams-Bashforth translational
@@ -181,8 +187,8 @@ def sample_weights(m, imu_dt):
     Parameters
     ----------
     m : dict
-        The reset's measurements, with :data:`SAMPLING`'s names; without them the samples are taken as
-        exact ends of the interval (the trapezoid: an analytic truth, a hand-made measurement).
+        The reset's measurements, with :data:`SAMPLING`'s names; without any of them the samples are
+        taken as exact ends of the interval (the trapezoid: an analytic truth, a hand-made measurement).
     imu_dt : float
         The IMU interval, s.
 
@@ -193,20 +199,30 @@ def sample_weights(m, imu_dt):
 
     Raises
     ------
+    afcs.ParameterError
+        If `m` has some of :data:`SAMPLING`'s names but not all (a wrapper that lost some: the trapezoid
+        would be silently wrong).
     afcs.AfcsError
         If JSBSim integrates with a method whose samples are not placed here (none; Buss and the local
         linearisation for the velocity, which JSBSim offers only for the attitude).
     """
     w = np.full(6, 0.5)
-    if any(n not in m for n in SAMPLING):
+    given = [n for n in SAMPLING if n in m]
+    if not given:
         return w
+    if len(given) < len(SAMPLING):
+        raise ParameterError(f"the navigator's reset has {', '.join(given)} but not "
+                             f"{', '.join(n for n in SAMPLING if n not in given)}: all of them or none")
     dt = float(m[SAMPLING[0]])
     lags = []
     for name, what, table in zip(SAMPLING[1:], ("attitude", "velocity"), (_ATTITUDE_LAG, _VELOCITY_LAG)):
-        code = int(round(m[name]))
+        code = m[name]
+        code = int(round(code)) if math.isfinite(code) else -1
         if code not in table:
-            raise AfcsError(f"JSBSim integrates the {what} with method {code} ({name}): a Navigator places its "
-                            f"samples for {', '.join(f'{k} ({v[0]})' for k, v in sorted(table.items()))}")
+            known = ", ".join(f"{k} ({v[0]})" for k, v in sorted(table.items()))
+            raise AfcsError(f"JSBSim integrates the {what} with method {m[name]!r} "
+                            f"({_UNPLACED.get(code, 'not a method')}; {name}): a Navigator places its samples "
+                            f"for {known}")
         lags.append(table[code][1])
     w[0:3] = 0.5 - lags[0] * dt / imu_dt
     w[3:6] = 0.5 - (lags[1] - 1.0) * dt / imu_dt
@@ -715,7 +731,7 @@ class OnNavigation(Law):
         nb = navigator.brief_measures
         self.measures = tuple(dict.fromkeys((*navigator.measures[:nb], *own, *navigator.measures[nb:], "h")))
         self.brief_measures = nb if self.every > 1 else 0
-        self.reset_measures = tuple(dict.fromkeys((*getattr(law, "reset_measures", ()), *navigator.reset_measures)))
+        self.reset_measures = tuple(dict.fromkeys((*law_reset_measures(law), *navigator.reset_measures)))
         self.brief = False
         self.commands = law.commands
         self.logs = tuple(law.logs) + tuple(navigator.logs)
@@ -784,7 +800,7 @@ class OnNavigation(Law):
         self._k = 0
         self._last = None
         self.brief = False
-        self.law.reset(t0, {**{n: m[n] for n in getattr(self.law, "reset_measures", ()) if n in m},
+        self.law.reset(t0, {**{n: m[n] for n in law_reset_measures(self.law) if n in m},
                             **self._substitute(m)})
 
     def step(self, t, m):
