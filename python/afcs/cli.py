@@ -511,8 +511,22 @@ def _fmt(val):
 
 def _print_verdicts(result, out):
     print(f"{result.scenario}: {result.reason}")
-    for key, val in result.metrics.items():
+    items = list(result.metrics.items())
+    i = 0
+    while i < len(items):
+        # a dozen or more metrics in a row under one dotted prefix (a state vector's, as ins-flight's error
+        # states at a check): one line; the scenarios' smaller groups stay a metric a line
+        prefix = items[i][0].rsplit(".", 1)[0] if "." in items[i][0] else None
+        j = i
+        while prefix and j < len(items) and items[j][0].rsplit(".", 1)[0] == prefix and "." in items[j][0]:
+            j += 1
+        if prefix and j - i >= 12:
+            print(f"  {prefix:<26} " + ", ".join(f"{k.rsplit('.', 1)[1]} {_fmt(v)}" for k, v in items[i:j]))
+            i = j
+            continue
+        key, val = items[i]
         print(f"  {key:<26} {_fmt(val)}")
+        i += 1
     for v in result.verdicts:
         print(f"  {v}")
     print(f"  -> {'PASS' if result.passed else 'FAIL'}; results in {out}/ (the page: {out}/report.html)")
@@ -589,12 +603,13 @@ def _montecarlo_report(table, out, quiet=False):
 
 
 def _consistency_report(table, out, quiet=False):
-    """consistency.md and consistency.json: per coupling, the mean NEES and NIS against chi-square intervals."""
+    """consistency.md and consistency.json: per coupling, the mean NEES and NIS against chi-square intervals,
+    and the states whose mean error over sigma says the runs share an error (bias.json: every state)."""
     import pandas as pd
 
-    from .assess.navigation import consistency_markdown, consistency_table
+    from .assess.navigation import bias_markdown, bias_table, consistency_markdown, consistency_table
 
-    parts, texts = [], []
+    parts, biases, texts = [], [], []
     coupling = table.get("param.coupling", pd.Series("loose", index=table.index)).fillna("loose")
     estimator = table.get("param.estimator", pd.Series("ekf", index=table.index)).fillna("ekf")
     for (cp, est), d in table.groupby([coupling, estimator], sort=False):
@@ -603,9 +618,15 @@ def _consistency_report(table, out, quiet=False):
         c = consistency_table(d, dof=15, measurement_dof=None if cp == "tight" else 6)
         parts.append(c.assign(coupling=cp, estimator=est))
         texts.append(f"{cp}ly coupled {est.upper()}:\n\n" + consistency_markdown(c))
+        # which states carry an error common to the runs (their mean error over sigma)
+        b = bias_table(d)
+        biases.append(b.assign(coupling=cp, estimator=est))
+        if not b.empty:
+            texts.append(f"{cp}ly coupled {est.upper()}, errors common to the runs:\n\n" + bias_markdown(b))
     text = "\n\n".join(texts)
     (out / "consistency.md").write_text(text + "\n")
     pd.concat(parts, ignore_index=True).to_json(out / "consistency.json", orient="records", indent=1)
+    pd.concat(biases, ignore_index=True).to_json(out / "bias.json", orient="records", indent=1)
     if not quiet:
         print(text)
     return {"consistency": str(out / "consistency.md")}

@@ -1,6 +1,8 @@
 """The navigation campaigns' runs and reports: recover-navigation (threshold dispersion, truth against the
 INS, paired by draw) and ins-montecarlo (NEES and NIS against their chi-square intervals)."""
 
+import math
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -64,6 +66,25 @@ def test_consistency_judges_the_mean_nees_and_nis_against_chi_square():
                          "metric.nis_sum": 1.5 * good["metric.nis_sum"]})
     assert not consistency_table(bad)["inside"].any()
     assert "NIS of every fix" not in set(consistency_table(good, measurement_dof=None)["statistic"])
+
+
+def test_the_bias_check_finds_an_error_common_to_the_runs_and_which_state_carries_it():
+    """Standard normal ratios pass at their 99 % bound 2.576 / sqrt(N); the same with one state's moved by
+    one sigma in every run (an unmodelled force, a misplaced sample) fail there only."""
+    from afcs.assess.navigation import bias_markdown, bias_table
+    from afcs.nav.errors import STATES
+
+    rng = np.random.default_rng(5)
+    n = 20
+    good = pd.DataFrame({f"metric.z_at.{c}.{s}": rng.standard_normal(n) for c in ("aided", "after") for s in STATES})
+    b = bias_table(good)
+    assert len(b) == 30 and np.allclose(b["bound"], 2.5758 / math.sqrt(n), rtol=1e-4)
+    assert b["inside"].all(), b[~b["inside"]]
+    assert "No state" in bias_markdown(b)
+    bad = good.assign(**{"metric.z_at.after.eps_e": good["metric.z_at.after.eps_e"] + 1.0})
+    out = bias_table(bad).query("not inside")
+    assert list(zip(out["check"], out["state"])) == [("after", "eps_e")]
+    assert "| after | eps_e | 20 |" in bias_markdown(bias_table(bad))
 
 
 def test_the_consistency_campaign_flies_three_filters_on_the_same_seeds():

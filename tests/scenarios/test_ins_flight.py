@@ -4,6 +4,9 @@ import math
 import subprocess
 import sys
 
+import pytest
+
+from afcs.nav.errors import STATES
 from afcs.scenarios import get_scenario
 
 
@@ -20,6 +23,15 @@ def test_ins_flight_meets_its_criteria_and_the_turn_reveals_the_heading_error():
     assert before > math.radians(0.5) and after < 0.3 * before
     figs = sc.figures(r)
     assert set(figs) == {"errors"}
+    # the error states over their sigmas at the NEES's checks: at the navigator's own instant and state,
+    # as its logs have the north and east position errors and their sigmas (m, at a 10 Hz log there)
+    for check, t in (("aided", 90.0), ("outage_end", 159.5), ("after", 220.0)):
+        at = df.iloc[(df["t"] - t).abs().argmin()]
+        assert abs(at["t"] - t) < 1e-6
+        assert r.metrics[f"z_at.{check}.dlat"] == pytest.approx(at["nav_err_n"] / at["nav_sig_n"], rel=1e-9)
+        assert r.metrics[f"z_at.{check}.dlon"] == pytest.approx(at["nav_err_e"] / at["nav_sig_e"], rel=1e-9)
+    z = [r.metrics[f"z_at.after.{s}"] for s in STATES]
+    assert all(math.isfinite(v) for v in z) and max(abs(v) for v in z) < 5.0
 
 
 def test_bad_navigation_parameters_are_exit_2_and_one_line():

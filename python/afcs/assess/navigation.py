@@ -10,12 +10,14 @@ differences, draw by draw.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pandas as pd
 
 from .montecarlo import wilson_interval
 
-__all__ = ["consistency_markdown", "consistency_table", "dispersion_markdown", "dispersion_table", "navigation_labels"]
+__all__ = ["bias_markdown", "bias_table", "consistency_markdown", "consistency_table", "dispersion_markdown", "dispersion_table", "navigation_labels"]
 
 CROSS, HEIGHT = "metric.final.threshold_cross", "metric.final.threshold_height_error"
 
@@ -115,6 +117,55 @@ def consistency_table(table, dof=15, measurement_dof=6, confidence=0.99):
             rows.append({"statistic": "NIS of every fix", "runs": int(table["metric.nis_count"].notna().sum()),
                          "mean": mean, "low": lo, "high": hi, "inside": bool(lo < mean < hi)})
     return pd.DataFrame(rows)
+
+
+def bias_table(table, confidence=0.99):
+    """Errors common to the runs of a seeded Monte Carlo of ``ins-flight``, state by state.
+
+    At each check time each error state's ratio to the filter's own sigma is, for a consistent filter, a
+    standard normal draw in each run, whatever the run's seed: their mean over N runs lies inside
+    ``+-z / sqrt(N)`` (`z` the two-sided standard normal quantile at `confidence`). A mean outside says
+    the runs share an error (an unmodelled force, a time misalignment of the sensors), which NEES only
+    shows as part of its excess, and says which state carries it. With 15 states at three checks a
+    consistent filter's campaign has one mean or more outside a 99 % bound about one time in three
+    (36 % were the 45 independent): one state outside is a lead to follow, not a verdict.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        The campaign's results: ``metric.z_at.<check>.<state>``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``check, state, runs, mean, bound, inside``: one row per check and state.
+    """
+    from scipy.stats import norm
+
+    z = norm.ppf(0.5 + 0.5 * confidence)
+    rows = []
+    for col in (c for c in table if c.startswith("metric.z_at.")):
+        check, state = col[len("metric.z_at."):].split(".", 1)
+        x = table[col].dropna()
+        n = len(x)
+        if n == 0:
+            continue
+        bound = z / math.sqrt(n)
+        rows.append({"check": check.replace("_", " "), "state": state, "runs": n, "mean": float(x.mean()),
+                     "bound": bound, "inside": bool(abs(x.mean()) < bound)})
+    return pd.DataFrame(rows, columns=["check", "state", "runs", "mean", "bound", "inside"])
+
+
+def bias_markdown(bias, confidence=0.99):
+    """The states whose mean error over sigma lies outside its bound, as Markdown (a line saying none do
+    when none does)."""
+    out = bias[~bias["inside"]]
+    if out.empty:
+        return f"No state's mean error over its sigma lies outside its {100 * confidence:.0f} % bound."
+    lines = [f"| Check | State | Runs | Mean error / sigma | {100 * confidence:.0f} % bound |", "|---|---|---|---|---|"]
+    for r in out.itertuples():
+        lines.append(f"| {r.check} | {r.state} | {r.runs} | {r.mean:+.2f} | +-{r.bound:.2f} |")
+    return "\n".join(lines)
 
 
 def consistency_markdown(cons, confidence=0.99):

@@ -25,7 +25,7 @@ from ..laws.base import Law, vector_step_of
 from ..sim.simulation import law_reset_measures
 from ..validation import check_numbers
 from . import kernels
-from .ekf import LooseEKF, LooseSettings, perturbed
+from .ekf import LooseEKF, LooseSettings, nav_errors, perturbed
 from .gnss import GnssReceiver, get_gnss
 from .imu import Imu, get_grade
 from .rotations import dcm_from_euler, quat_from_dcm
@@ -617,6 +617,17 @@ class Navigator(Law):
         """The next step that owes something: `due`, or the next step whatever it is when a delayed fix may
         be waiting (every step looks)."""
         self._due = self._k + 1 if self._latent else due
+
+    def state_errors(self, m):
+        """The filter's 15 error states against the truth `m` (a dict of :attr:`measures`' position,
+        velocity and attitude, as a step has them) and its 1-sigma bounds of them, at the last step:
+        ``(errors, sigmas)`` in :data:`afcs.nav.errors.STATES` order (SI; bias errors true less estimated,
+        as NEES takes them). The errors and covariance the logged NEES is of, a state at a time: over a
+        Monte Carlo the mean of their ratios shows an error common to the runs, and in which state
+        (:func:`afcs.assess.navigation.bias_table`), where the NEES only shows an excess."""
+        ekf, imu = self.ekf, self.imu
+        e = nav_errors(ekf.ins.state, self.truth(m), ekf.gyro_bias, ekf.accel_bias, imu.gyro_bias, imu.accel_bias)
+        return e, np.sqrt(np.diag(ekf.P)[:15])
 
     def solution(self):
         """``(x, sensors)``: the solution array (:class:`afcs.nav.strapdown.NavState`'s ``x``) and the

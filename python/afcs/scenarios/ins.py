@@ -16,9 +16,10 @@ import numpy as np
 
 from ..assess import Criterion, evaluate
 from ..errors import ParameterError
+from ..laws.base import Law
 from .base import Parameter, Scenario, ScenarioResult
 
-__all__ = ["InsFlightScenario", "NEES_CHECKS", "fly_profile"]
+__all__ = ["ErrorProbe", "InsFlightScenario", "NEES_CHECKS", "fly_profile", "profile_simulation"]
 
 #: Times at which ins-flight reports its NEES, from its outage windows: aided before the outage, at the
 #: outage's end, and 60 s after it (NaN where a run has no outage or ends before).
@@ -33,6 +34,11 @@ def profile_simulation(nav, duration, weight_t=300.0, events=(), flown=False):
     """The Simulation of :func:`fly_profile`, trimmed, its laws and events added, not yet run; with
     `flown`, the autopilot flies on the navigation solution (:class:`afcs.nav.onboard.OnNavigation`)
     instead of beside it."""
+    return _profile(nav, duration, weight_t, events, flown)[0]
+
+
+def _profile(nav, duration, weight_t=300.0, events=(), flown=False):
+    """:func:`profile_simulation` and its Navigator (None without `nav`)."""
     from ..laws.transport import Autopilot, YawDamper
     from ..model import load
     from ..nav.onboard import Navigator, OnNavigation
@@ -44,15 +50,56 @@ def profile_simulation(nav, duration, weight_t=300.0, events=(), flown=False):
     sim.set_trim(tr)
     sim.add_law(YawDamper())
     autopilot = Autopilot(profile_plan(210.0, 170.0, 60.0), start_commands(tr))
-    if nav is not None and flown:
-        sim.add_law(OnNavigation(autopilot, Navigator(nav, duration)))
+    navigator = Navigator(nav, duration) if nav is not None else None
+    if navigator is not None and flown:
+        sim.add_law(OnNavigation(autopilot, navigator))
     else:
         sim.add_law(autopilot)
-    if nav is not None and not flown:
-        sim.add_law(Navigator(nav, duration))
+    if navigator is not None and not flown:
+        sim.add_law(navigator)
     for e in events:
         sim.add_event(e)
-    return sim
+    return sim, navigator
+
+
+class ErrorProbe(Law):
+    """A Navigator's error states over its sigmas at given times (:meth:`afcs.nav.onboard.Navigator.
+    state_errors`), for a Monte Carlo's per-state check (:func:`afcs.assess.navigation.bias_table`).
+
+    Added after the navigator at its rate, it steps at the navigator's instants, on the truth the
+    navigator measured there; at the first step at or after each time it takes the ratios.
+
+    Parameters
+    ----------
+    navigator : afcs.nav.onboard.Navigator
+    times : dict
+        Name -> time from the run's start, s (a NaN one is never taken).
+
+    Attributes
+    ----------
+    ratios : dict
+        Name -> the 15 errors over their sigmas (:data:`afcs.nav.errors.STATES` order), for the times
+        reached.
+    """
+
+    measures = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi")
+
+    def __init__(self, navigator, times):
+        self.nav, self.times = navigator, dict(times)
+        self.rate_hz = navigator.rate_hz
+        self.ratios = {}
+
+    def reset(self, t0, m):
+        self.t0, self.ratios = t0, {}
+        self._todo = sorted((t, name) for name, t in self.times.items() if math.isfinite(t))
+
+    def step(self, t, m):
+        # a step's instant is a whole number of JSBSim steps: within a microsecond of the time asked
+        if self._todo and t - self.t0 >= self._todo[0][0] - 1e-6:
+            _, name = self._todo.pop(0)
+            e, sigma = self.nav.state_errors(m)
+            self.ratios[name] = e / sigma
+        return {}
 
 
 def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
@@ -117,8 +164,17 @@ class InsFlightScenario(Scenario):
         nav = NavSettings(imu=params["imu"], imu_hz=params["imu_hz"], gnss=params["gnss"], gnss_hz=params["gnss_hz"],
                           latency=params["latency"], seed=params["seed"], coupling=params["coupling"],
                           estimator=params["estimator"])
-        res = fly_profile(nav, params["duration"], progress=progress, events=events)
+        sim, navigator = _profile(nav, params["duration"], events=events)
+        probe = sim.add_law(ErrorProbe(navigator, {name: tc(outages) for name, tc in NEES_CHECKS.items()}))
+        res = sim.run(params["duration"], record_hz=RECORD_HZ, progress=progress)
         metrics = self._metrics(res.timeseries, outages, acc, params["gnss_hz"])
+        # the error states over their sigmas at the NEES's checks, for the Monte Carlo's per-state check
+        from ..nav.errors import STATES
+
+        for name in NEES_CHECKS:
+            z = probe.ratios.get(name)
+            for state, value in zip(STATES, z if z is not None else [math.nan] * len(STATES)):
+                metrics[f"z_at.{name}.{state}"] = float(value)
         return ScenarioResult(self.name, params, res, metrics, evaluate(self.criteria(params), metrics))
 
     @staticmethod
