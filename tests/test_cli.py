@@ -493,18 +493,19 @@ def test_bench_gym_without_gymnasium_is_one_line_and_exit_2(monkeypatch, capsys)
 
 
 def test_a_state_vectors_worth_of_metrics_is_printed_on_one_line(capsys):
-    """A dozen or more metrics in a row under one dotted prefix (ins-flight's error states at a check) are
-    one line of name and value pairs; smaller groups and plain metrics stay one a line."""
+    """15 or more metrics in a row under one dotted prefix (ins-flight's error states at a check) are one
+    line of name and value pairs; smaller groups (14 here, the RECOVER envelope's 12) and plain metrics
+    stay one a line."""
     from types import SimpleNamespace
 
     from afcs.cli import _print_verdicts
 
     metrics = {"mean_nees": 15.0, **{f"z_at.after.s{i}": i / 10 for i in range(15)},
-               **{f"nav.m{i}": float(i) for i in range(6)}}
+               **{f"nav.m{i}": float(i) for i in range(14)}}
     _print_verdicts(SimpleNamespace(scenario="x", reason="completed", metrics=metrics, verdicts=[], passed=True),
                     "out/x")
     lines = capsys.readouterr().out.splitlines()
-    assert len(lines) == 1 + 1 + 1 + 6 + 1
+    assert len(lines) == 1 + 1 + 1 + 14 + 1
     grouped = [ln for ln in lines if ln.strip().startswith("z_at.after")]
     assert len(grouped) == 1 and "s0 0, s1 0.1," in grouped[0] and grouped[0].endswith("s14 1.4")
-    assert sum(ln.strip().startswith("nav.m") for ln in lines) == 6
+    assert sum(ln.strip().startswith("nav.m") for ln in lines) == 14

@@ -514,13 +514,13 @@ def _print_verdicts(result, out):
     items = list(result.metrics.items())
     i = 0
     while i < len(items):
-        # a dozen or more metrics in a row under one dotted prefix (a state vector's, as ins-flight's error
-        # states at a check): one line; the scenarios' smaller groups stay a metric a line
+        # 15 or more metrics in a row under one dotted prefix (a state vector's, as ins-flight's error
+        # states at a check): one line; smaller groups (the RECOVER envelope's 12) stay a metric a line
         prefix = items[i][0].rsplit(".", 1)[0] if "." in items[i][0] else None
         j = i
         while prefix and j < len(items) and items[j][0].rsplit(".", 1)[0] == prefix and "." in items[j][0]:
             j += 1
-        if prefix and j - i >= 12:
+        if prefix and j - i >= 15:
             print(f"  {prefix:<26} " + ", ".join(f"{k.rsplit('.', 1)[1]} {_fmt(v)}" for k, v in items[i:j]))
             i = j
             continue
@@ -621,8 +621,7 @@ def _consistency_report(table, out, quiet=False):
         # which states carry an error common to the runs (their mean error over sigma)
         b = bias_table(d)
         biases.append(b.assign(coupling=cp, estimator=est))
-        if not b.empty:
-            texts.append(f"{cp}ly coupled {est.upper()}, errors common to the runs:\n\n" + bias_markdown(b))
+        texts.append(f"{cp}ly coupled {est.upper()}, errors common to the runs:\n\n" + bias_markdown(b))
     text = "\n\n".join(texts)
     (out / "consistency.md").write_text(text + "\n")
     pd.concat(parts, ignore_index=True).to_json(out / "consistency.json", orient="records", indent=1)

@@ -69,8 +69,13 @@ def test_consistency_judges_the_mean_nees_and_nis_against_chi_square():
 
 
 def test_the_bias_check_finds_an_error_common_to_the_runs_and_which_state_carries_it():
-    """Standard normal ratios pass at their 99 % bound 2.576 / sqrt(N); the same with one state's moved by
-    one sigma in every run (an unmodelled force, a misplaced sample) fail there only."""
+    """Standard normal ratios pass at Student's 99 % bound t(N-1) s / sqrt(N) but for about 1 % of the
+    states; the same with one state's moved by one sigma in every run (an unmodelled force, a misplaced
+    sample) fail there too; ratios spread twice as wide (an over-confident filter) but centred fail no
+    more. Runs without ratios
+    (stored before they were reported) and non-finite ones are left out, and an empty report says so."""
+    from scipy.stats import t as student
+
     from afcs.assess.navigation import bias_markdown, bias_table
     from afcs.nav.errors import STATES
 
@@ -78,13 +83,47 @@ def test_the_bias_check_finds_an_error_common_to_the_runs_and_which_state_carrie
     n = 20
     good = pd.DataFrame({f"metric.z_at.{c}.{s}": rng.standard_normal(n) for c in ("aided", "after") for s in STATES})
     b = bias_table(good)
-    assert len(b) == 30 and np.allclose(b["bound"], 2.5758 / math.sqrt(n), rtol=1e-4)
-    assert b["inside"].all(), b[~b["inside"]]
-    assert "No state" in bias_markdown(b)
+    assert len(b) == 30 and np.allclose(b["bound"], student.ppf(0.995, n - 1) * b["std"] / math.sqrt(n))
+    # 1 % each by chance: of 30 states, one here (aided dlon, its draws' mean -0.45 with a spread of 0.69)
+    chance = set(zip(*bias_table(good).query("not inside")[["check", "state"]].to_numpy().T))
+    assert len(chance) <= 2
+    assert "No state" in bias_markdown(b[b["inside"]])
     bad = good.assign(**{"metric.z_at.after.eps_e": good["metric.z_at.after.eps_e"] + 1.0})
-    out = bias_table(bad).query("not inside")
-    assert list(zip(out["check"], out["state"])) == [("after", "eps_e")]
+    out = set(zip(*bias_table(bad).query("not inside")[["check", "state"]].to_numpy().T))
+    assert out == chance | {("after", "eps_e")} and ("after", "eps_e") not in chance
     assert "| after | eps_e | 20 |" in bias_markdown(bias_table(bad))
+    assert set(zip(*bias_table(2.0 * good).query("not inside")[["check", "state"]].to_numpy().T)) == chance
+    stored = pd.concat([good, pd.DataFrame({"metric.nees_at.aided": [15.0] * 3})], ignore_index=True)
+    stored.loc[0, "metric.z_at.after.dh"] = np.inf
+    c = bias_table(stored).set_index(["check", "state"])
+    assert c.loc[("after", "dh"), "runs"] == n - 1 and c.loc[("aided", "dh"), "runs"] == n
+    assert "No run has" in bias_markdown(bias_table(pd.DataFrame({"metric.nees_at.aided": [15.0]})))
+
+
+def test_the_error_probe_takes_each_time_at_the_navigators_nearest_step():
+    """Within half an IMU interval of the time, at the nearest step (a time between two steps goes to the
+    nearer); two times near one step both taken there; a time before the run or a NaN never."""
+    from afcs.scenarios.ins import ErrorProbe
+
+    class Nav:
+        rate_hz = 15.0
+
+        def __init__(self):
+            self.at = []
+
+        def state_errors(self, m):
+            self.at.append(m["t"])
+            return np.full(15, 2.0), 4.0 * np.eye(15)
+
+    nav = Nav()
+    probe = ErrorProbe(nav, {"a": 1.0, "b": 1.02, "c": 1.04, "early": -5.0, "none": math.nan, "late": 99.0})
+    probe.reset(0.0, {})
+    for k in range(0, 31):
+        probe.step(k / 15.0, {"t": k / 15.0})
+    # steps at 0.9333, 1.0 and 1.0667 s: 1.0 and 1.02 at 1.0, 1.04 at 1.0667
+    assert set(probe.ratios) == set(probe.nees) == {"a", "b", "c"}
+    assert nav.at == pytest.approx([1.0, 1.0, 16 / 15])
+    assert list(probe.ratios["a"]) == [1.0] * 15 and probe.nees["a"] == pytest.approx(15.0)
 
 
 def test_the_consistency_campaign_flies_three_filters_on_the_same_seeds():

@@ -23,11 +23,12 @@ def test_ins_flight_meets_its_criteria_and_the_turn_reveals_the_heading_error():
     assert before > math.radians(0.5) and after < 0.3 * before
     figs = sc.figures(r)
     assert set(figs) == {"errors"}
-    # the error states over their sigmas at the NEES's checks: at the navigator's own instant and state,
-    # as its logs have the north and east position errors and their sigmas (m, at a 10 Hz log there)
+    # the NEES and the error states over their sigmas at the checks: the navigator's at its own instant,
+    # as its 10 Hz log has there its NEES over all 15 states and the north and east errors over sigmas
     for check, t in (("aided", 90.0), ("outage_end", 159.5), ("after", 220.0)):
         at = df.iloc[(df["t"] - t).abs().argmin()]
         assert abs(at["t"] - t) < 1e-6
+        assert r.metrics[f"nees_at.{check}"] == pytest.approx(at["nav_nees"], rel=1e-9)
         assert r.metrics[f"z_at.{check}.dlat"] == pytest.approx(at["nav_err_n"] / at["nav_sig_n"], rel=1e-9)
         assert r.metrics[f"z_at.{check}.dlon"] == pytest.approx(at["nav_err_e"] / at["nav_sig_e"], rel=1e-9)
     z = [r.metrics[f"z_at.after.{s}"] for s in STATES]

@@ -122,49 +122,56 @@ def consistency_table(table, dof=15, measurement_dof=6, confidence=0.99):
 def bias_table(table, confidence=0.99):
     """Errors common to the runs of a seeded Monte Carlo of ``ins-flight``, state by state.
 
-    At each check time each error state's ratio to the filter's own sigma is, for a consistent filter, a
-    standard normal draw in each run, whatever the run's seed: their mean over N runs lies inside
-    ``+-z / sqrt(N)`` (`z` the two-sided standard normal quantile at `confidence`). A mean outside says
-    the runs share an error (an unmodelled force, a time misalignment of the sensors), which NEES only
-    shows as part of its excess, and says which state carries it. With 15 states at three checks a
-    consistent filter's campaign has one mean or more outside a 99 % bound about one time in three
-    (36 % were the 45 independent): one state outside is a lead to follow, not a verdict.
+    At each check time each error state's ratio to the filter's own sigma is a draw per run, the runs'
+    seeds independent: for a filter with no error common to the runs its mean over the N runs is zero.
+    Judged by Student's t, ``mean / (s / sqrt(N))`` against t(N - 1) two-sided at `confidence` (`s` the
+    ratios' spread over the runs, 1 for a consistent filter, more where the NEES says it is
+    over-confident: the test is of the mean alone). A mean outside says the runs share an error (an
+    unmodelled force, a misplaced sample), and which state carries it, where the NEES only shows an
+    excess. The 45 means of three checks are correlated (a bias error carries from check to check; the
+    filters of one campaign share the IMU's seeds): one outside is a lead, not a verdict.
 
     Parameters
     ----------
     table : pandas.DataFrame
-        The campaign's results: ``metric.z_at.<check>.<state>``.
+        The campaign's results: ``metric.z_at.<check>.<state>`` (runs without them are left out; a
+        non-finite ratio too).
 
     Returns
     -------
     pandas.DataFrame
-        ``check, state, runs, mean, bound, inside``: one row per check and state.
+        ``check, state, runs, mean, std, bound, inside``: one row per check and state with two runs or
+        more; `bound` the half-width the mean must lie inside (``t s / sqrt(N)``).
     """
-    from scipy.stats import norm
+    from scipy.stats import t as student
 
-    z = norm.ppf(0.5 + 0.5 * confidence)
     rows = []
     for col in (c for c in table if c.startswith("metric.z_at.")):
         check, state = col[len("metric.z_at."):].split(".", 1)
-        x = table[col].dropna()
+        x = table[col][np.isfinite(table[col])]
         n = len(x)
-        if n == 0:
+        if n < 2:
             continue
-        bound = z / math.sqrt(n)
-        rows.append({"check": check.replace("_", " "), "state": state, "runs": n, "mean": float(x.mean()),
-                     "bound": bound, "inside": bool(abs(x.mean()) < bound)})
-    return pd.DataFrame(rows, columns=["check", "state", "runs", "mean", "bound", "inside"])
+        sd = float(x.std(ddof=1))
+        bound = float(student.ppf(0.5 + 0.5 * confidence, n - 1)) * sd / math.sqrt(n)
+        rows.append({"check": check.replace("_", " "), "state": state, "runs": n, "mean": float(x.mean()), "std": sd,
+                     "bound": bound, "inside": bool(abs(x.mean()) <= bound)})
+    return pd.DataFrame(rows, columns=["check", "state", "runs", "mean", "std", "bound", "inside"])
 
 
 def bias_markdown(bias, confidence=0.99):
-    """The states whose mean error over sigma lies outside its bound, as Markdown (a line saying none do
-    when none does)."""
+    """The states whose mean error over sigma lies outside its bound, as Markdown; a line saying none do,
+    or that the runs have no ratios (stored before ins-flight reported them)."""
+    if bias.empty:
+        return ("No run has the error states over their sigmas (runs stored before ins-flight reported them: "
+                "run the campaign into a new --out).")
     out = bias[~bias["inside"]]
     if out.empty:
         return f"No state's mean error over its sigma lies outside its {100 * confidence:.0f} % bound."
-    lines = [f"| Check | State | Runs | Mean error / sigma | {100 * confidence:.0f} % bound |", "|---|---|---|---|---|"]
+    lines = [f"| Check | State | Runs | Mean error / sigma | Spread | {100 * confidence:.0f} % bound |",
+             "|---|---|---|---|---|---|"]
     for r in out.itertuples():
-        lines.append(f"| {r.check} | {r.state} | {r.runs} | {r.mean:+.2f} | +-{r.bound:.2f} |")
+        lines.append(f"| {r.check} | {r.state} | {r.runs} | {r.mean:+.2f} | {r.std:.2f} | +-{r.bound:.2f} |")
     return "\n".join(lines)
 
 

@@ -619,15 +619,32 @@ class Navigator(Law):
         self._due = self._k + 1 if self._latent else due
 
     def state_errors(self, m):
-        """The filter's 15 error states against the truth `m` (a dict of :attr:`measures`' position,
-        velocity and attitude, as a step has them) and its 1-sigma bounds of them, at the last step:
-        ``(errors, sigmas)`` in :data:`afcs.nav.errors.STATES` order (SI; bias errors true less estimated,
-        as NEES takes them). The errors and covariance the logged NEES is of, a state at a time: over a
-        Monte Carlo the mean of their ratios shows an error common to the runs, and in which state
-        (:func:`afcs.assess.navigation.bias_table`), where the NEES only shows an excess."""
+        """The filter's 15 error states against the truth `m` and their covariance, at the last step.
+
+        Parameters
+        ----------
+        m : dict
+            The truth's position, velocity and attitude under :attr:`measures`' names (``lat``, ``lon``
+            rad, ``h_ell`` m, ``vn``, ``ve``, ``vd`` m/s, ``phi``, ``theta``, ``psi`` rad), as a step
+            has them.
+
+        Returns
+        -------
+        errors : numpy.ndarray
+            15, in :data:`afcs.nav.errors.STATES` order: latitude and longitude (rad), height (m), east,
+            north and up velocity (m/s), the attitude's misalignment about east, north and up (rad) —
+            each the solution less the truth — then the gyro drifts (rad/s) and accelerometer biases
+            (m/s^2), true less estimated (what NEES and the logs take).
+        P : numpy.ndarray
+            15 x 15, the filter's covariance of them (a copy; the tight filter's clock states left out).
+
+        The errors and covariance the logged NEES is of: over a Monte Carlo the mean of each error over
+        its sigma shows an error common to the runs, and in which state
+        (:func:`afcs.assess.navigation.bias_table`), where the NEES only shows an excess.
+        """
         ekf, imu = self.ekf, self.imu
         e = nav_errors(ekf.ins.state, self.truth(m), ekf.gyro_bias, ekf.accel_bias, imu.gyro_bias, imu.accel_bias)
-        return e, np.sqrt(np.diag(ekf.P)[:15])
+        return e, np.array(ekf.P[:15, :15])
 
     def solution(self):
         """``(x, sensors)``: the solution array (:class:`afcs.nav.strapdown.NavState`'s ``x``) and the

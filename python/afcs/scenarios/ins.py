@@ -63,11 +63,13 @@ def _profile(nav, duration, weight_t=300.0, events=(), flown=False):
 
 
 class ErrorProbe(Law):
-    """A Navigator's error states over its sigmas at given times (:meth:`afcs.nav.onboard.Navigator.
-    state_errors`), for a Monte Carlo's per-state check (:func:`afcs.assess.navigation.bias_table`).
+    """A Navigator's NEES and error states over their sigmas at given times
+    (:meth:`afcs.nav.onboard.Navigator.state_errors`), for a Monte Carlo's checks
+    (:func:`afcs.assess.navigation.consistency_table`, :func:`afcs.assess.navigation.bias_table`).
 
     Added after the navigator at its rate, it steps at the navigator's instants, on the truth the
-    navigator measured there; at the first step at or after each time it takes the ratios.
+    navigator measured there. It takes a time at the navigator's step nearest it, within half an IMU
+    interval; a time before the run or after its end is not taken.
 
     Parameters
     ----------
@@ -77,9 +79,11 @@ class ErrorProbe(Law):
 
     Attributes
     ----------
+    nees : dict
+        Name -> the NEES over the 15 states, for the times taken.
     ratios : dict
         Name -> the 15 errors over their sigmas (:data:`afcs.nav.errors.STATES` order), for the times
-        reached.
+        taken.
     """
 
     measures = ("lat", "lon", "h_ell", "vn", "ve", "vd", "phi", "theta", "psi")
@@ -87,18 +91,25 @@ class ErrorProbe(Law):
     def __init__(self, navigator, times):
         self.nav, self.times = navigator, dict(times)
         self.rate_hz = navigator.rate_hz
-        self.ratios = {}
+        self.nees, self.ratios = {}, {}
 
     def reset(self, t0, m):
-        self.t0, self.ratios = t0, {}
-        self._todo = sorted((t, name) for name, t in self.times.items() if math.isfinite(t))
+        self.t0, self.nees, self.ratios = t0, {}, {}
+        self._todo = sorted((t, name) for name, t in self.times.items() if math.isfinite(t) and t >= 0.0)
+        self._half = 0.5 / self.rate_hz
 
     def step(self, t, m):
-        # a step's instant is a whole number of JSBSim steps: within a microsecond of the time asked
-        if self._todo and t - self.t0 >= self._todo[0][0] - 1e-6:
-            _, name = self._todo.pop(0)
-            e, sigma = self.nav.state_errors(m)
-            self.ratios[name] = e / sigma
+        tt = t - self.t0
+        # every time this step is the nearest step to (a time between two steps goes to the nearer)
+        while self._todo and tt >= self._todo[0][0] - self._half:
+            tc, name = self._todo.pop(0)
+            if tt - tc > self._half:        # passed without a step near it (a time before the first step)
+                continue
+            from ..nav import kernels
+
+            e, P = self.nav.state_errors(m)
+            self.nees[name] = float(kernels.nees(e, P))
+            self.ratios[name] = e / np.sqrt(np.diag(P))
         return {}
 
 
@@ -119,7 +130,7 @@ def fly_profile(nav, duration, weight_t=300.0, progress=None, events=()):
     return profile_simulation(nav, duration, weight_t, events).run(duration, record_hz=RECORD_HZ, progress=progress)
 
 
-#: The recording rate of :func:`fly_profile`, Hz.
+#: The recording rate of :func:`fly_profile` and of ins-flight, Hz.
 RECORD_HZ = 10.0
 
 
@@ -168,9 +179,12 @@ class InsFlightScenario(Scenario):
         probe = sim.add_law(ErrorProbe(navigator, {name: tc(outages) for name, tc in NEES_CHECKS.items()}))
         res = sim.run(params["duration"], record_hz=RECORD_HZ, progress=progress)
         metrics = self._metrics(res.timeseries, outages, acc, params["gnss_hz"])
-        # the error states over their sigmas at the NEES's checks, for the Monte Carlo's per-state check
+        # the NEES and the error states over their sigmas at the checks, the navigator's at its step
+        # nearest each (for the Monte Carlo's consistency and per-state checks)
         from ..nav.errors import STATES
 
+        for name in NEES_CHECKS:
+            metrics[f"nees_at.{name}"] = probe.nees.get(name, math.nan)
         for name in NEES_CHECKS:
             z = probe.ratios.get(name)
             for state, value in zip(STATES, z if z is not None else [math.nan] * len(STATES)):
@@ -192,11 +206,8 @@ class InsFlightScenario(Scenario):
              "max_attitude_error": float(df["nav_err_att"].max()),
              "max_velocity_error": float(df["nav_err_v"].max()),
              "mean_nees": float(df["nav_nees"][df["t"] > settle].mean())}
-        # for a Monte Carlo over seeds (campaign ins-montecarlo): the NEES at fixed times, and the fixes' NIS
-        for name, tc in NEES_CHECKS.items():
-            at = df.iloc[(df["t"] - tc(outages)).abs().argmin()] if math.isfinite(tc(outages)) else None
-            m[f"nees_at.{name}"] = float(at["nav_nees"]) if at is not None and abs(at["t"] - tc(outages)) < 0.2 \
-                else math.nan
+        # for a Monte Carlo over seeds (campaign ins-montecarlo): the fixes' NIS (the NEES at fixed times is
+        # the ErrorProbe's)
         nis = df["nav_nis"].dropna() if "nav_nis" in df else df.iloc[0:0]
         m["nis_sum"], m["nis_count"] = float(nis.sum()), float(len(nis))
         if outages:
