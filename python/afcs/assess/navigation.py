@@ -17,7 +17,8 @@ import pandas as pd
 
 from .montecarlo import wilson_interval
 
-__all__ = ["bias_markdown", "bias_table", "consistency_markdown", "consistency_table", "dispersion_markdown", "dispersion_table", "navigation_labels"]
+__all__ = ["bias_markdown", "bias_table", "consistency_markdown", "consistency_table", "dispersion_markdown",
+           "dispersion_table", "navigation_labels"]
 
 CROSS, HEIGHT = "metric.final.threshold_cross", "metric.final.threshold_height_error"
 

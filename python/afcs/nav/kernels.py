@@ -811,10 +811,11 @@ def onboard_step(mats, biases, states, ps, ndraw_g, z, lever, wf, first, x, prev
     """One IMU interval of the onboard chain (:class:`afcs.nav.onboard.Navigator` on a LooseEKF), in place.
 
     `wf` holds the truth's rate and force at the interval's end (row 0) and start (row 1), averaged by
-    :func:`interval_mean` with the end's weights (row 2). The lever arm (``lever = (r, omega_prev, has_lever, has_prev)``) moves the force to the IMU;
-    the IMU samples its increments (`inc`, 6); the filter predicts, and propagates its covariance when
-    `cov_dt` has run; `out` receives :func:`compensated` (with `sensors`: an interval whose sensors no one
-    reads leaves it). ``flags = (has_prev, coning, hold)`` of the INS.
+    :func:`interval_mean` with the end's weights (row 2). The lever arm (``lever = (r, omega_prev,
+    has_lever, has_prev)``) moves the force to the IMU; the IMU samples its increments (`inc`, 6); the
+    filter predicts, and propagates its covariance when `cov_dt` has run; `out` receives
+    :func:`compensated` (with `sensors`: an interval whose sensors no one reads leaves it).
+    ``flags = (has_prev, coning, hold)`` of the INS.
     """
     w, f = _interval_mean6(wf, first)
     if lever[6] != 0.0:

@@ -175,10 +175,10 @@ def sample_weights(m, imu_dt):
     velocity the forces one step early less its integrator's lag. A delay `d` of what the truth follows
     behind the samples (``d = lag * dt`` for the rates, ``(lag - 1) * dt`` for the forces: negative, an
     advance, under Adams-Bashforth) over an interval `T` moves the end's weight to ``1/2 - d / T``, and
-    the shifted means sum over the intervals to JSBSim's own sums. Free inertial on the B747RECOVER's profile with a perfect 40 Hz IMU (300 s, two
-    turn entries) the attitude then follows JSBSim's to 1.2e-5 rad (3e-7 at 120 Hz), where the
-    trapezoid left half a step of the roll rate, 7e-4 rad at the first turn's 0.15 rad/s, and the
-    position error is the gravity models' (tests/nav/test_navigator.py).
+    the shifted means sum over the intervals to JSBSim's own sums. Free inertial on the B747RECOVER's
+    profile with a perfect 40 Hz IMU (300 s, two turn entries) the attitude then follows JSBSim's to
+    1.2e-5 rad (3e-7 at 120 Hz), where the trapezoid left half a step of the roll rate, 7e-4 rad at the
+    first turn's 0.15 rad/s, and the position error is the gravity models' (tests/nav/test_navigator.py).
 
     JSBSim's velocity is consistent with its attitude only under an Adams-Bashforth translational
     integrator: under rectangular Euler or trapezoidal it rotates each step's force by an attitude the

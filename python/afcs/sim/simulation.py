@@ -122,7 +122,7 @@ def law_reset_measures(law):
         If they are not a sequence of names.
     """
     names = getattr(law, "reset_measures", ())
-    if isinstance(names, str) or not all(isinstance(n, str) for n in names):
+    if not isinstance(names, (tuple, list)) or not all(isinstance(n, str) for n in names):
         from ..errors import ParameterError
 
         raise ParameterError(f"law {type(law).__name__}: reset_measures {names!r} is not a sequence of names")
@@ -515,7 +515,8 @@ class Simulation:
         if sensors is not None:
             sensors.reset(values)
             values = sensors.measure(values)
-        return {**{n: self._bind(n).read() for n in law_reset_measures(law)}, **dict(zip((b.name for b in meas), values))}
+        once = {n: self._bind(n).read() for n in law_reset_measures(law)}
+        return {**once, **dict(zip((b.name for b in meas), values))}
 
     def reader(self, names):
         """A callable returning the current SI values of `names` (signals or property paths) as a list.
