@@ -97,6 +97,9 @@ def test_the_samples_are_placed_by_jsbsims_integrators():
         weights(1 / 120, math.nan, 3, 1 / 40)
     with pytest.raises(ParameterError, match="all of them or none"):
         sample_weights({SAMPLING[0]: 1 / 120}, 0.025)
+    for dt in (math.nan, 0.0, -1 / 120, 1 / 20):                  # not a step, or longer than the IMU's
+        with pytest.raises(ParameterError, match="JSBSim's step"):
+            weights(dt, 1, 3, 1 / 40)
     from afcs.scenarios.ins import profile_simulation
 
     sim = profile_simulation(NavSettings(imu=GRADES["navigation"].scaled(0.0), gnss=None, initial_errors=False,

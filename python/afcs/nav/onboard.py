@@ -157,9 +157,6 @@ SAMPLING = ("simulation/dt", "simulation/integrator/position/rotational", "simul
 _VELOCITY_LAG = {1: ("rectangular Euler", 0.5), 2: ("trapezoidal", 1.0), 3: ("Adams-Bashforth 2", 0.0),
                  4: ("Adams-Bashforth 3", 0.0), 5: ("Adams-Bashforth 4", 0.0), 9: ("Adams-Bashforth 5", 0.0)}
 _ATTITUDE_LAG = {**_VELOCITY_LAG, 6: ("Buss 1", 0.5), 7: ("Buss 2", 0.0), 8: ("local linearisation", 0.0)}
-#: The methods neither table has, by name, for a refusal.
-_UNPLACED = {0: "none", 6: "Buss 1, for the attitude only", 7: "Buss 2, for the attitude only",
-             8: "local linearisation, for the attitude only"}
 
 
 def sample_weights(m, imu_dt):
@@ -201,7 +198,7 @@ def sample_weights(m, imu_dt):
     ------
     afcs.ParameterError
         If `m` has some of :data:`SAMPLING`'s names but not all (a wrapper that lost some: the trapezoid
-        would be silently wrong).
+        would be silently wrong), or a JSBSim step that is not positive or is longer than `imu_dt`.
     afcs.AfcsError
         If JSBSim integrates with a method whose samples are not placed here (none; Buss and the local
         linearisation for the velocity, which JSBSim offers only for the attitude).
@@ -214,15 +211,19 @@ def sample_weights(m, imu_dt):
         raise ParameterError(f"the navigator's reset has {', '.join(given)} but not "
                              f"{', '.join(n for n in SAMPLING if n not in given)}: all of them or none")
     dt = float(m[SAMPLING[0]])
+    if not 0.0 < dt <= imu_dt * (1.0 + 1e-9):
+        raise ParameterError(f"JSBSim's step {m[SAMPLING[0]]!r} s ({SAMPLING[0]}): positive, and no longer than "
+                             f"the IMU's interval {imu_dt:g} s")
     lags = []
     for name, what, table in zip(SAMPLING[1:], ("attitude", "velocity"), (_ATTITUDE_LAG, _VELOCITY_LAG)):
         code = m[name]
         code = int(round(code)) if math.isfinite(code) else -1
         if code not in table:
             known = ", ".join(f"{k} ({v[0]})" for k, v in sorted(table.items()))
-            raise AfcsError(f"JSBSim integrates the {what} with method {m[name]!r} "
-                            f"({_UNPLACED.get(code, 'not a method')}; {name}): a Navigator places its samples "
-                            f"for {known}")
+            why = "none" if code == 0 else f"{_ATTITUDE_LAG[code][0]}, for the attitude only" \
+                if code in _ATTITUDE_LAG else "not a method"
+            raise AfcsError(f"JSBSim integrates the {what} with method {m[name]!r} ({why}; {name}): a Navigator "
+                            f"places its samples for {known}")
         lags.append(table[code][1])
     w[0:3] = 0.5 - lags[0] * dt / imu_dt
     w[3:6] = 0.5 - (lags[1] - 1.0) * dt / imu_dt
@@ -718,7 +719,6 @@ class Navigator(Law):
 
 #: The truth's rate and specific force a Navigator samples.
 _WF = (*GYRO_OUTPUTS, "fx_cg", "fy_cg", "fz_cg")
-
 
 
 #: What a law flying on the navigation solution reads from it instead of the truth: position (geodetic,
