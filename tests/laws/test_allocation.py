@@ -70,3 +70,48 @@ def test_bad_configuration_is_refused():
     a = Allocator("qp", PRIORITIES)
     with pytest.raises(ParameterError, match="sizes"):
         a.solve(np.zeros((3, 4)), np.zeros(3), np.zeros(4), np.ones(4))
+
+
+def test_qp_gives_the_second_group_its_best_with_the_first_held():
+    """The cascade's held rows: the second group's error is no worse than that of any allocation within
+    the bounds that keeps the first group's attained values (one found independently, by SLSQP; its
+    flag aside, it is checked to keep them), to the solvers' tolerances as above."""
+    from scipy.optimize import minimize
+
+    a = Allocator("qp", PRIORITIES)
+    for seed in range(8):
+        B, v, lo, hi = _problem(seed, n=8, scale=3.0)
+        r = a.solve(B, v, lo, hi)
+        top, held = [0, 2], r.attained[[0, 2]]
+        best = minimize(lambda u: float(np.sum((B[1] @ u - v[1]) ** 2)), 0.5 * (lo + hi), method="SLSQP",
+                        bounds=list(zip(lo, hi)), constraints={"type": "eq", "fun": lambda u: B[top] @ u - held},
+                        options={"ftol": 1e-14, "maxiter": 500})
+        assert np.abs(B[top] @ best.x - held).max() < 1e-9
+        assert np.all(best.x >= lo - 1e-12) and np.all(best.x <= hi + 1e-12)
+        assert r.shortfall[1] ** 2 <= best.fun * (1 + 1e-3) + 1e-9
+
+
+def test_axis_weights_keep_an_attainable_demand_met():
+    a = Allocator("qp", PRIORITIES, axis_weights=[2.0, 0.5, 1.0, 3.0])
+    for seed in range(10):
+        B, _, lo, hi = _problem(seed)
+        v = B @ np.random.default_rng(200 + seed).uniform(lo * 0.7, hi * 0.7)
+        r = a.solve(B, v, lo, hi)
+        assert np.all(r.u >= lo) and np.all(r.u <= hi)
+        assert np.abs(r.shortfall).max() < 1e-4 * (1 + np.abs(v).max())
+
+
+def test_a_copied_allocator_solves_as_the_original():
+    """The compiled method's workspace is made anew in a copy (copied, its views would be stale)."""
+    import copy
+    import pickle
+
+    a = Allocator("qp", PRIORITIES)
+    B, v, lo, hi = _problem(3, scale=8.0)
+    a.solve(B, v, lo, hi)
+    copies = [copy.deepcopy(a), pickle.loads(pickle.dumps(a))]
+    for seed in (4, 5):
+        B, v, lo, hi = _problem(seed, scale=4.0)
+        want = a.solve(B, v, lo, hi).u
+        for b in copies:
+            assert np.array_equal(b.solve(B, v, lo, hi).u, want)

@@ -37,6 +37,8 @@ from scipy.linalg.lapack import dposv as _dposv
 from ..errors import ParameterError
 
 METHODS = ("qp", "rpi")
+#: The compiled kernels' and DAQP's modules, once the first "qp" allocation has imported them.
+_QP_MODULES = [None, None]
 #: Ratio of the weights of successive priority groups in the single weighted QP.
 PRIORITY_RATIO = 1e2
 
@@ -110,13 +112,10 @@ class Allocator:
             # the first group weighs 1: DAQP meets the optimum to its tolerances at this scaling
             self._gamma[list(group)] = PRIORITY_RATIO ** (-k)
         self._n = None
-        # each group's rows, and the rows of the groups before it, as index arrays (made once)
-        self._group_rows = [np.array(g, dtype=int) for g in self.priorities]
-        self._held_rows = [np.array([i for h in self.priorities[:k] for i in h], dtype=int)
-                           for k in range(len(self.priorities))]
-        # the rows attained after each group (those before it and its own), for the next one to hold
-        self._kept_rows = [np.concatenate([h, g]) for h, g in zip(self._held_rows, self._group_rows)]
-        self._effort_key = None
+        # the groups for the compiled cascade: one array of the rows in priority order, and each group's span
+        self._order = np.array(flat, dtype=np.int64)
+        ends = np.cumsum([len(g) for g in self.priorities]).tolist()
+        self._spans = list(zip([0, *ends[:-1]], ends))
         if self.method == "qp":
             import daqp  # noqa: F401  (fail early if missing)
 
@@ -144,6 +143,8 @@ class Allocator:
         n = B.shape[1]
         if B.shape[0] != self.m or v.shape != (self.m,) or lower.shape != (n,) or upper.shape != (n,):
             raise ParameterError(f"allocation sizes: B {B.shape}, v {v.shape}, bounds {lower.shape}/{upper.shape}")
+        if self.method == "qp":
+            return self._qp(B, v, lower, upper, preferred, effort)
         upper = np.maximum(upper, lower)
         mid = 0.5 * (lower + upper)
         pref = mid if preferred is None else np.minimum(np.maximum(preferred, lower), upper)
@@ -157,12 +158,7 @@ class Allocator:
         hi = 0.5 * span / scale
         lo, ps = -hi, (pref - mid) / scale
         we = self._ones(n) if effort is None else effort
-        if n != self._n:
-            self._n, self._A0, self._sense, self._senses = n, np.zeros((0, n)), np.zeros(n, dtype=np.int32), {}
-        if self.method == "qp":
-            us = self._qp(Bs, vs, lo, hi, ps, we)
-        else:
-            us = self._rpi(Bs, vs, lo, hi, ps, we)
+        us = self._rpi(Bs, vs, lo, hi, ps, we)
         u = np.minimum(np.maximum(mid + us * scale, lower), upper)
         att = B @ u
         sat = (u <= lower + 1e-9 * span) | (u >= upper - 1e-9 * span)
@@ -173,56 +169,59 @@ class Allocator:
         return np.ones(n)
 
     # -- least squares by priority ------------------------------------------
-    def _qp(self, B, v, lo, hi, pref, we):
+    def _qp(self, B, v, lower, upper, preferred, effort):
+        """The "qp" method: the scaled problem, its QPs and the result built by compiled calls on one
+        workspace (:mod:`afcs.laws.allocation_kernels`), DAQP between them."""
+        m, n = B.shape
+        if n != self._n:
+            self._workspace(n)
+        ak, daqp = _QP_MODULES
+        ws, H, f, A, bu, bl = self._ws, self._H, self._f, self._A, self._bu, self._bl
+        ak.prepare(ws, B, v, lower, upper, lower if preferred is None else preferred, preferred is not None,
+                   lower if effort is None else effort, effort is not None, self.w, self._gamma, self.effort)
+        # one weighted least-squares QP: enough whenever the whole demand is attainable
+        x = self._daqp(daqp, H, f, A[:0], self._hi, self._lo, self._senses[n])
+        if x is None or not ak.attains(ws, x, m, n):
+            # otherwise exact priorities: each group's least squares with the groups before it held
+            # (to a small slack) at what they attained
+            u = ak.clipped_preferred(ws, m, n) if x is None else x
+            for start, stop in self._spans:
+                c = ak.group_problem(ws, m, n, self._order, start, stop, u)
+                x = self._daqp(daqp, H, f, A[:start], bu[:c], bl[:c], self._senses[c])
+                if x is None:
+                    break
+                u = x
+            x = u
+        return Allocation(*ak.finish(ws, x, B, v, lower))
+
+    def _workspace(self, n):
+        """The compiled QPs' workspace for `n` effectors, and the views of it DAQP is handed."""
         import daqp
 
-        n = B.shape[1]
-        W, Wpref = self._effort_terms(we, pref)
-        # one weighted least-squares QP: enough whenever the whole demand is attainable
-        g = self._gamma
-        Bw = B * g[:, None]
-        x = self._solve(daqp, 2.0 * (B.T @ Bw + W), -2.0 * (Bw.T @ v + Wpref), lo, hi)
-        if x is not None and np.abs(B @ x - v).max() <= 1e-5 * (1.0 + np.abs(v).max()):
-            return x
-        # otherwise exact priorities: each group's least squares with the groups before it held
-        # (to a small slack) at what they attained
-        kept = np.zeros(0)
-        u = np.clip(pref, lo, hi) if x is None else x
-        bounds = np.concatenate([hi, np.zeros(self.m)]), np.concatenate([lo, np.zeros(self.m)])
-        for group, held, rows in zip(self._group_rows, self._held_rows, self._kept_rows):
-            Bg, vg = B[group], v[group]
-            slack = 1e-7 * (1.0 + np.abs(kept))
-            if held.size:
-                x = self._solve_rows(daqp, 2.0 * (Bg.T @ Bg + W), -2.0 * (Bg.T @ vg + Wpref), B[held],
-                                     bounds, n, kept - slack, kept + slack)
-            else:
-                x = self._solve(daqp, 2.0 * (Bg.T @ Bg + W), -2.0 * (Bg.T @ vg + Wpref), lo, hi)
-            if x is None:
-                break
-            u = x
-            kept = B[rows] @ u
-        return u
+        from . import allocation_kernels as ak
 
-    def _effort_terms(self, we, pref):
-        """``W = effort diag(we)`` (kept while the weights are the same) and ``W pref``."""
-        key = we.tobytes()
-        if key != self._effort_key:
-            self._effort_key, self._W = key, np.diag(we) * self.effort
-        return self._W, self._W @ pref
+        # the modules kept: an import statement a step costs a microsecond (numba's is loaded here, not
+        # to list the scenarios)
+        _QP_MODULES[:] = ak, daqp
+        parts, size = ak.layout(self.m, n)
+        ws = np.zeros(size)
 
-    def _solve(self, daqp, H, f, lo, hi):
-        """DAQP on bounds alone (rows go through :meth:`_solve_rows`); None if it does not converge."""
-        return self._daqp(daqp, H, f, self._A0, hi, lo, self._sense)
+        def view(name, shape=None):
+            o, k = parts[name]
+            return ws[o:o + k] if shape is None else ws[o:o + k].reshape(shape)
 
-    def _solve_rows(self, daqp, H, f, A, bounds, n, blo, bhi):
-        """:meth:`_solve` with rows `A` (at most m): `bounds` the bounds followed by m spare entries."""
-        k = n + A.shape[0]
-        bu, bl = bounds[0][:k], bounds[1][:k]
-        bu[n:], bl[n:] = bhi, blo
-        sense = self._senses.get(k)
-        if sense is None:
-            sense = self._senses[k] = np.zeros(k, dtype=np.int32)
-        return self._daqp(daqp, H, f, A, bu, bl, sense)
+        self._n, self._ws = n, ws
+        self._H, self._f, self._A = view("H", (n, n)), view("f"), view("A", (self.m, n))
+        self._hi, self._lo, self._bu, self._bl = view("hi"), view("lo"), view("bu"), view("bl")
+        self._senses = {n + k: np.zeros(n + k, dtype=np.int32) for k in range(self.m + 1)}
+
+    def __getstate__(self):
+        # a copy makes its workspace anew: copied, its views would no longer be views of it
+        state = dict(self.__dict__)
+        for name in ("_ws", "_H", "_f", "_A", "_hi", "_lo", "_bu", "_bl", "_senses"):
+            state.pop(name, None)
+        state["_n"] = None
+        return state
 
     @staticmethod
     def _daqp(daqp, H, f, A, bu, bl, sense):
