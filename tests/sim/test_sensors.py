@@ -43,6 +43,18 @@ def test_same_seed_same_measurements_bit_for_bit_other_seed_not():
     assert not np.array_equal(a, c)
 
 
+def test_the_noise_is_the_seeds_draws_step_by_step_across_the_blocks():
+    """Drawn a block of steps at a time, the noise is the sequence one draw a step gives: the turn-on
+    bias's draw, then one a step (a reference generator, over three blocks)."""
+    n = 3 * SensorSuite.BLOCK + 7
+    truth = np.linspace(-1.0, 1.0, n)
+    y, _ = _record(SensorSpec(noise=0.2), truth, seed=11)
+    rng = np.random.default_rng(11)
+    rng.standard_normal(1)                              # the turn-on bias's (of a zero spread)
+    want = truth + 0.2 * np.array([rng.standard_normal(1)[0] for _ in range(n)])
+    assert np.array_equal(y, want)
+
+
 def test_delay_is_whole_samples_of_the_law_period():
     truth = np.arange(100, dtype=float)
     y, _ = _record(SensorSpec(delay=0.061), truth, rate_hz=50.0)    # 3.05 samples -> 3

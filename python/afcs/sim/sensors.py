@@ -28,6 +28,18 @@ import numpy as np
 from ..errors import ParameterError
 
 
+#: The compiled measurement (:func:`afcs.sim.sensor_kernels.measure`), once a suite has measured.
+_KERNEL = [None]
+
+
+def _kernel():
+    """Load the compiled measurement (numba's: by a run, not to list the scenarios)."""
+    from .sensor_kernels import measure
+
+    _KERNEL[0] = measure
+    return measure
+
+
 @dataclass(frozen=True)
 class SensorSpec:
     """Error model of one measured signal (SI units of the signal).
@@ -134,6 +146,9 @@ class SensorSuite:
     True
     """
 
+    #: Steps of standard normals drawn at a time.
+    BLOCK = 256
+
     def __init__(self, groups, seed=0):
         self.groups = tuple(groups)
         self.seed = int(seed)
@@ -205,27 +220,24 @@ class SensorSuite:
         x = np.asarray(truth, dtype=float)
         self._buf = np.tile(x, (self._depth, 1))
         self._k = 0
+        # a step's standard normals (the drifts', then the noise's), drawn a block of steps at a time: the
+        # sequence step-by-step draws make
+        self._per_step = d.size * (int(self._any_markov) + int(self._any_noise))
+        self._z, self._zi = np.zeros((0, self._per_step)), 0
+        self._out = np.zeros(n)
 
     def measure(self, truth):
         """Measurements (a list, in bound order) from the truth now (a sequence in bound order)."""
         self._k = k = (self._k + 1) % self._depth
         self._buf[k] = truth
-        x = self._buf[(k - self._delay) % self._depth, self._cols] + self.bias
-        d = self._drawn
-        if self._any_markov:
-            self.drift[d] = self._phi_m[d] * self.drift[d] + self._q_m[d] * self._rng.standard_normal(d.size)
-            x = x + self.drift
-        if self._any_noise:
-            x[d] = x[d] + self._noise[d] * self._rng.standard_normal(d.size)
-        if self._q_idx.size:
-            q, r = self._q_idx, self._q_res
-            x[q] = np.round(x[q] / r) * r
-        if self._pi_idx.size:
-            w = x[self._pi_idx]
-            x[self._pi_idx] = np.arctan2(np.sin(w), np.cos(w))
-        if self._2pi_idx.size:
-            x[self._2pi_idx] = np.mod(x[self._2pi_idx], 2.0 * np.pi)
-        return x.tolist()
+        zi = self._zi
+        if zi >= len(self._z):
+            self._z, zi = self._rng.standard_normal((self.BLOCK, self._per_step)), 0
+        self._zi = zi + 1
+        (_KERNEL[0] or _kernel())(self._buf, k, self._delay, self.bias, self.drift, self._phi_m, self._q_m,
+                                  self._noise, self._drawn, self._any_markov, self._any_noise, self._z[zi], self._q_idx,
+                                  self._q_res, self._pi_idx, self._2pi_idx, self._out)
+        return self._out.tolist()
 
 
 __all__ = ["SensorGroup", "SensorSpec", "SensorSuite"]
