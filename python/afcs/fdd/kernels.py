@@ -13,7 +13,9 @@ interpreted ones they replace), fill preallocated float64 arrays:
   measurement orders);
 * :func:`air_data`: true airspeed (m/s), angle of attack and sideslip (rad)
   of a reconstruction state;
-* :func:`monitor_update`: one step of :class:`afcs.fdd.effectors.EffectorMonitor`.
+* :func:`monitor_update`: one step of :class:`afcs.fdd.effectors.EffectorMonitor`;
+* :func:`reconstruction_step`: the reconstruction filter's whole step, its
+  covariance and gain too (by loops, so its last bits are not LAPACK's).
 
 They are imported on first use (numba is not loaded to list the scenarios).
 """
@@ -23,6 +25,7 @@ from __future__ import annotations
 import math
 
 from ..jit import jit, maximum as _maximum, minimum as _minimum
+from ..linalg import cholesky, solve_lower, solve_upper_t
 
 
 @jit
@@ -219,3 +222,69 @@ def monitor_update(command, position, power, rate_dt, a, expected, hist, k, lag_
             for j in range(depth):
                 hist[j, i] = position[i]
     return k
+
+
+@jit
+def _gain(P, H, R):
+    """``(P H', L)``: the cross covariance and the Cholesky factor of the innovation covariance
+    ``S = H P H' + R`` (an empty L where S is not positive definite)."""
+    PHt = P @ H.T
+    return PHt, cholesky(H @ PHt + R)
+
+
+@jit
+def reconstruction_step(x0, P0, imu, meas, g, d, Q, R, wind_gate, wind_reset, k1, k2, a, h, H):
+    """One step of the flight-path reconstruction's filter: predict with the IMU, correct with the
+    measurements (:class:`afcs.fdd.reconstruction.FlightPathReconstruction.update` gives the model).
+
+    Heun's method on :func:`kinematics` for the state, ``F P F' + Q`` with ``F = I + d a`` for the
+    covariance, then the Kalman update on :func:`measurement`'s prediction (the heading's innovation
+    wrapped). Where the normalised innovation squared passes `wind_gate`, the wind's variance is
+    reopened by ``wind_reset**2`` before the gain is formed.
+
+    Returns
+    -------
+    x : numpy.ndarray
+        The updated state (15), heading wrapped to (-pi, pi].
+    P : numpy.ndarray
+        Its covariance (15 x 15), symmetrised.
+    y : numpy.ndarray
+        The innovation (9).
+    nis : float
+        The normalised innovation squared; NaN where the innovation covariance is not positive
+        definite (then `x` and `P` are the inputs').
+    """
+    kinematics(x0, imu, g, k1, a, True)
+    kinematics(x0 + d * k1, imu, g, k2, a, False)
+    xp = x0 + 0.5 * d * (k1 + k2)                       # Heun's method
+    AP = a @ P0
+    P = P0 + d * (AP + AP.T) + (d * d) * (AP @ a.T) + Q
+    measurement(xp, h, H)
+    y = meas - h
+    y[5] = math.atan2(math.sin(y[5]), math.cos(y[5]))  # heading wraps
+    PHt, L = _gain(P, H, R)
+    if L.shape[0] == 0:
+        return x0, P0, y, math.nan
+    z = y.copy()
+    solve_lower(L, z)
+    nis = z @ z
+    if nis > wind_gate:
+        # the model does not hold: the air moved faster than the wind's random walk allows (a windshear
+        # front); the wind's uncertainty reopened takes the surprise, not the attitude and velocity
+        for i in range(12, 15):
+            P[i, i] += wind_reset * wind_reset
+        PHt, L = _gain(P, H, R)
+        if L.shape[0] == 0:
+            return x0, P0, y, math.nan
+    # K = P H' S^-1, by its transpose S K' = H P, column by column
+    Kt = PHt.T.copy()
+    for c in range(Kt.shape[1]):
+        col = Kt[:, c].copy()
+        solve_lower(L, col)
+        solve_upper_t(L, col)
+        Kt[:, c] = col
+    K = Kt.T
+    x = xp + K @ y
+    x[5] = math.atan2(math.sin(x[5]), math.cos(x[5]))
+    P = P - K @ PHt.T
+    return x, 0.5 * (P + P.T), y, nis

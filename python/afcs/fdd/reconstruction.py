@@ -35,8 +35,6 @@ from dataclasses import dataclass, field
 from typing import ClassVar
 
 import numpy as np
-from scipy.linalg.lapack import dposv as _dposv
-from scipy.linalg.lapack import dpotrs as _dpotrs
 
 from ..earth import normal_gravity
 from ..errors import ParameterError
@@ -224,6 +222,7 @@ class FlightPathReconstruction:
         self.P = np.eye(15)
         # work arrays of update(), filled by the compiled kinematics (the Jacobians' zeros stay)
         self._imu, self._k1, self._k2, self._c = np.zeros(6), np.zeros(15), np.zeros(15), np.zeros(9)
+        self._meas = np.zeros(len(MEASUREMENTS))
         self._A, self._h, self._H = np.zeros((15, 15)), np.zeros(9), np.zeros((9, 15))
 
     def reset(self, m):
@@ -250,42 +249,19 @@ class FlightPathReconstruction:
         -------
         Reconstruction
         """
-        kern = _kernels()
-        imu = self._imu
+        imu, meas, s = self._imu, self._meas, self.s
         imu[:] = [m[n] for n in INPUTS]
-        d, x0, g = self.dt, self.x, self.g
-        k1, k2, A = self._k1, self._k2, self._A
-        kern.kinematics(x0, imu, g, k1, A, True)
-        kern.kinematics(x0 + d * k1, imu, g, k2, A, False)
-        xp = x0 + 0.5 * d * (k1 + k2)                               # Heun's method
-        AP = A @ self.P
-        P = self.P + d * (AP + AP.T) + (d * d) * (AP @ A.T) + self.Q   # F P F' with F = I + dt A
-        h, H = self._h, self._H
-        kern.measurement(xp, h, H)
-        y = np.array([m[n] for n in MEASUREMENTS]) - h
-        y[5] = math.atan2(math.sin(y[5]), math.cos(y[5]))      # heading wraps
-        PHt = P @ H.T
-        c, K, info = _dposv(H @ PHt + self.R, PHt.T)          # S K' = H P: S is positive definite
-        if info != 0:
-            raise ParameterError(f"flight-path reconstruction: innovation covariance not positive (info {info})")
-        nis = float(y @ _dpotrs(c, y)[0])                       # normalised innovation squared
-        if nis > self.s.wind_gate:
-            # the model does not hold: the air moved faster than the wind's random walk allows (a
-            # windshear front). The wind's uncertainty is reopened so that the surprise goes to the
-            # wind, not to the attitude and velocity, and the gain recomputed.
-            P[12:15, 12:15] += np.eye(3) * self.s.wind_reset ** 2
-            PHt = P @ H.T
-            c, K, info = _dposv(H @ PHt + self.R, PHt.T)
-        K = K.T
-        x = xp + K @ y
-        x[5] = math.atan2(math.sin(x[5]), math.cos(x[5]))
-        P = P - K @ PHt.T
-        self.P = 0.5 * (P + P.T)
-        self.x = x
+        meas[:] = [m[n] for n in MEASUREMENTS]
+        x, P, y, nis = _kernels().reconstruction_step(self.x, self.P, imu, meas, self.g, self.dt, self.Q, self.R,
+                                                      s.wind_gate, s.wind_reset, self._k1, self._k2, self._A, self._h,
+                                                      self._H)
+        if not nis == nis:
+            raise ParameterError("flight-path reconstruction: innovation covariance not positive")
+        self.x, self.P = x, P
         f = imu[:3] - x[6:9]
         om = imu[3:] - x[9:12]
-        vt, alpha, beta = kern.air_data(x, self._c)
-        return Reconstruction(x.copy(), f, om, vt, alpha, beta, y, nis)
+        vt, alpha, beta = _kernels().air_data(x, self._c)
+        return Reconstruction(x.copy(), f, om, vt, alpha, beta, y, float(nis))
 
     def current(self, m, last):
         """Between updates: the IMU in `m` corrected with the latest biases, the rest of `last`.

@@ -35,6 +35,7 @@ import numpy as np
 
 from ..earth import E2, OMEGA_E, radii_from_sin2, somigliana
 from ..jit import jit
+from ..linalg import cholesky, solve_lower, solve_upper_t
 
 _gamma = jit(somigliana)
 _radii_s2 = jit(radii_from_sin2)
@@ -648,47 +649,6 @@ def nav_errors(x, truth, gb_est, ab_est, gb, ab):
     e[9:12] = gb - gb_est
     e[12:15] = ab - ab_est
     return e
-
-
-@jit
-def solve_lower(L, b):
-    """``L y = b`` for a lower-triangular `L`, `b` overwritten by `y` (a vector, or a column view)."""
-    for i in range(len(b)):
-        a = b[i]
-        for k in range(i):
-            a -= L[i, k] * b[k]
-        b[i] = a / L[i, i]
-
-
-@jit
-def solve_upper_t(L, b):
-    """``L^T y = b`` for a lower-triangular `L`, `b` overwritten by `y`."""
-    for i in range(len(b) - 1, -1, -1):
-        a = b[i]
-        for k in range(i + 1, len(b)):
-            a -= L[k, i] * b[k]
-        b[i] = a / L[i, i]
-
-
-@jit
-def cholesky(A):
-    """The lower Cholesky factor of a symmetric `A` (by loops: at 15 x 15 cheaper than LAPACK's call); an
-    empty array where `A` is not positive definite."""
-    n = A.shape[0]
-    L = np.zeros((n, n))
-    for j in range(n):
-        d = A[j, j]
-        for k in range(j):
-            d -= L[j, k] * L[j, k]
-        if not d > 0.0:
-            return np.zeros((0, 0))
-        L[j, j] = math.sqrt(d)
-        for i in range(j + 1, n):
-            a = A[i, j]
-            for k in range(j):
-                a -= L[i, k] * L[j, k]
-            L[i, j] = a / L[j, j]
-    return L
 
 
 @jit
