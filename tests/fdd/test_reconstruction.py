@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from afcs.errors import ParameterError
 from afcs.fdd.reconstruction import (INPUTS, MEASUREMENTS, FlightPathReconstruction, ReconstructionSettings,
                                      _derivative, _measurement)
 
@@ -116,3 +117,23 @@ def test_a_windshear_front_is_taken_as_wind_at_once():
 def test_bad_step_is_refused():
     with pytest.raises(Exception, match="positive"):
         FlightPathReconstruction(0.0)
+
+
+def test_a_nan_measurement_gives_a_nan_state_not_a_refusal():
+    """A NaN measurement propagates (the innovation covariance is still positive): no refusal of it."""
+    m = dict(fx_cg=0.0, fy_cg=0.0, fz_cg=-9.81, p=0.0, q=0.0, r=0.0, vt=95.0, alpha=0.0, beta=0.0, phi=0.0,
+             theta=0.0, psi=1.0, vn=60.0, ve=80.0, vd=0.0, lat=0.9)
+    fpr = FlightPathReconstruction(0.05)
+    fpr.reset(m)
+    est = fpr.update({**m, "vt": math.nan})
+    assert math.isnan(est.nis) and np.isnan(est.x).any()
+
+
+def test_an_innovation_covariance_that_is_not_positive_is_refused():
+    m = dict(fx_cg=0.0, fy_cg=0.0, fz_cg=-9.81, p=0.0, q=0.0, r=0.0, vt=95.0, alpha=0.0, beta=0.0, phi=0.0,
+             theta=0.0, psi=1.0, vn=60.0, ve=80.0, vd=0.0, lat=0.9)
+    fpr = FlightPathReconstruction(0.05)
+    fpr.reset(m)
+    fpr.P = -10.0 * np.eye(15)                  # a broken covariance: H P H' + R indefinite
+    with pytest.raises(ParameterError, match="not positive"):
+        fpr.update(m)

@@ -115,3 +115,12 @@ def test_a_copied_allocator_solves_as_the_original():
         want = a.solve(B, v, lo, hi).u
         for b in copies:
             assert np.array_equal(b.solve(B, v, lo, hi).u, want)
+
+
+def test_preferred_positions_and_efforts_of_another_size_are_refused():
+    a = Allocator("qp", PRIORITIES)
+    B, v, lo, hi = _problem(1)
+    with pytest.raises(ParameterError, match="preferred"):
+        a.solve(B, v, lo, hi, preferred=np.zeros(14))
+    with pytest.raises(ParameterError, match="effort"):
+        a.solve(B, v, lo, hi, effort=np.ones(16))

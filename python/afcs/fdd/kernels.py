@@ -251,8 +251,10 @@ def reconstruction_step(x0, P0, imu, meas, g, d, Q, R, wind_gate, wind_reset, k1
     y : numpy.ndarray
         The innovation (9).
     nis : float
-        The normalised innovation squared; NaN where the innovation covariance is not positive
-        definite (then `x` and `P` are the inputs').
+        The normalised innovation squared (NaN from a NaN measurement, as the state then is).
+    ok : bool
+        False where the innovation covariance is not positive definite (then `x` and `P` are the
+        inputs').
     """
     kinematics(x0, imu, g, k1, a, True)
     kinematics(x0 + d * k1, imu, g, k2, a, False)
@@ -264,7 +266,7 @@ def reconstruction_step(x0, P0, imu, meas, g, d, Q, R, wind_gate, wind_reset, k1
     y[5] = math.atan2(math.sin(y[5]), math.cos(y[5]))  # heading wraps
     PHt, L = _gain(P, H, R)
     if L.shape[0] == 0:
-        return x0, P0, y, math.nan
+        return x0, P0, y, math.nan, False
     z = y.copy()
     solve_lower(L, z)
     nis = z @ z
@@ -275,7 +277,7 @@ def reconstruction_step(x0, P0, imu, meas, g, d, Q, R, wind_gate, wind_reset, k1
             P[i, i] += wind_reset * wind_reset
         PHt, L = _gain(P, H, R)
         if L.shape[0] == 0:
-            return x0, P0, y, math.nan
+            return x0, P0, y, math.nan, False
     # K = P H' S^-1, by its transpose S K' = H P, column by column
     Kt = PHt.T.copy()
     for c in range(Kt.shape[1]):
@@ -287,4 +289,4 @@ def reconstruction_step(x0, P0, imu, meas, g, d, Q, R, wind_gate, wind_reset, k1
     x = xp + K @ y
     x[5] = math.atan2(math.sin(x[5]), math.cos(x[5]))
     P = P - K @ PHt.T
-    return x, 0.5 * (P + P.T), y, nis
+    return x, 0.5 * (P + P.T), y, nis, True

@@ -252,10 +252,11 @@ class FlightPathReconstruction:
         imu, meas, s = self._imu, self._meas, self.s
         imu[:] = [m[n] for n in INPUTS]
         meas[:] = [m[n] for n in MEASUREMENTS]
-        x, P, y, nis = _kernels().reconstruction_step(self.x, self.P, imu, meas, self.g, self.dt, self.Q, self.R,
-                                                      s.wind_gate, s.wind_reset, self._k1, self._k2, self._A, self._h,
-                                                      self._H)
-        if not nis == nis:
+        x, P, y, nis, ok = _kernels().reconstruction_step(self.x, self.P, imu, meas, self.g, self.dt, self.Q,
+                                                          self.R,
+                                                          s.wind_gate, s.wind_reset, self._k1, self._k2, self._A,
+                                                          self._h, self._H)
+        if not ok:
             raise ParameterError("flight-path reconstruction: innovation covariance not positive")
         self.x, self.P = x, P
         f = imu[:3] - x[6:9]

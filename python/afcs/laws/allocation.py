@@ -143,6 +143,9 @@ class Allocator:
         n = B.shape[1]
         if B.shape[0] != self.m or v.shape != (self.m,) or lower.shape != (n,) or upper.shape != (n,):
             raise ParameterError(f"allocation sizes: B {B.shape}, v {v.shape}, bounds {lower.shape}/{upper.shape}")
+        for name, a in (("preferred", preferred), ("effort", effort)):
+            if a is not None and np.shape(a) != (n,):
+                raise ParameterError(f"allocation sizes: {name} {np.shape(a)}, not one per effector ({n})")
         if self.method == "qp":
             return self._qp(B, v, lower, upper, preferred, effort)
         upper = np.maximum(upper, lower)

@@ -13,7 +13,9 @@ The workspace is one float64 array laid out by :func:`layout` for ``m``
 virtual controls and ``n`` effectors; the Allocator hands DAQP views of it.
 Elementwise steps follow the NumPy expressions they replace in order of
 evaluation; the small matrix products are loops, so their last bits may
-differ from BLAS's (as BLAS's own do with the arrays' alignment).
+differ from BLAS's (as BLAS's own do with the arrays' alignment), and the
+distance to the preferred positions, a diagonal product before, is taken
+entry by entry (a NaN in one stays in its own entry of the gradient).
 """
 
 from __future__ import annotations
@@ -113,8 +115,12 @@ def attains(ws, x, m, n):
         s = 0.0
         for j in range(n):
             s += Bs[i, j] * x[j]
-        err = max(err, abs(s - vs[i]))
-        big = max(big, abs(vs[i]))
+        # NumPy's max: a NaN, once met, is kept (a NaN residual attains nothing)
+        r, a = abs(s - vs[i]), abs(vs[i])
+        if r != r or r > err:
+            err = r
+        if a != a or a > big:
+            big = a
     return err <= 1e-5 * (1.0 + big)
 
 
