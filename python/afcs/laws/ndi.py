@@ -364,6 +364,8 @@ _PRIORITIES = ((0, 2), (1,), (3,))
 #: regressor, or a signed sum of surface derivatives (a differential aileron pair, both rudders).
 ID_LOGS = ("Cl0", "Cm0", "Cn0", "Cl_beta", "Cn_beta", "CY_beta", "Cl_p", "Cn_r", "Cm_alpha", "Cm_q",
            "Cl_da", "Cm_de", "Cn_dr", "Cm_ih")
+#: The logs of the identified parameters of a law without an identification.
+_NO_ID_LOGS = {f"id_{name}": math.nan for name in ID_LOGS}
 _ID_DEF = {
     "Cl0": ("Cl", "1"), "Cm0": ("Cm", "1"), "Cn0": ("Cn", "1"), "Cl_beta": ("Cl", "beta"),
     "Cn_beta": ("Cn", "beta"), "CY_beta": ("CY", "beta"), "Cl_p": ("Cl", "p_hat"), "Cn_r": ("Cn", "r_hat"),
@@ -457,6 +459,9 @@ class _FlightPathFTC(Law):
         self._effort = np.array([e.effort for e in eff])
         self._surf_a, self._eng_a = np.array(self.surf, dtype=int), np.array(self.eng, dtype=int)
         self._rudders = [k for k in self.surf if eff[k].name.startswith("rudder")]
+        # the commands in the outputs: each surface's position, each engine's lever (in self.eng's order)
+        self._surface_commands = [(e.command, k) for k, e in enumerate(eff) if e.kind != "engine"]
+        self._engine_commands = [(eff[k].command, k) for k in self.eng]
         # regressor of each effector in the identification: state terms, surfaces, engines
         reg = np.zeros(len(eff), dtype=int)
         reg[self._surf_a] = 6 + np.arange(len(self.surf))
@@ -529,6 +534,9 @@ class _FlightPathFTC(Law):
         self.tmax = tmax0
         self._tmax_t = t0
         self.filt = SecondOrderBank(3 + len(self.eff), self.s.indi_filter[0], self.s.indi_filter[1], self.dt)
+        # the alpha protection's table (flap deflection, alpha max) as arrays, for the run
+        self._alpha_table = tuple(np.array(c, dtype=float) for c in zip(*self.s.alpha_protection)) \
+            if self.s.alpha_protection else None
         self.filt.reset(np.concatenate([[m["p"], m["q"], m["r"]], pos]))
         if self.ident is not None:
             self.ident.reset()
@@ -557,7 +565,7 @@ class _FlightPathFTC(Law):
         # where each effector is, as the law's actuator and spool models say (a position
         # sensor's bias must not walk a redundant surface away); measured once it is out
         em = self.engine_model
-        step = np.clip(self._a_spool * (self.lever - self.spool), -em.rate * dt, em.rate * dt)
+        step = np.minimum(np.maximum(self._a_spool * (self.lever - self.spool), -em.rate * dt), em.rate * dt)
         self.spool = self.spool + step
         est = pos.copy()
         est[self.surf] = self.monitor.expected
@@ -649,8 +657,7 @@ class _FlightPathFTC(Law):
         if abs(theta_dot) < q_lim and abs(self._short_pitch) < 1e-3:
             self.i_gamma = _clip(self.i_gamma + e_g * dt, -0.5, 0.5)
         if s.alpha_protection:
-            fl, al = zip(*s.alpha_protection)
-            a_max = float(np.interp(m["flaps"], fl, al))
+            a_max = float(np.interp(m["flaps"], *self._alpha_table))
             if rec.alpha > a_max - 0.5 * q_lim / s.k_alpha:
                 theta_dot = min(theta_dot, s.k_alpha * (a_max - rec.alpha))
                 self.i_gamma = min(self.i_gamma, 0.0)
@@ -710,10 +717,7 @@ class _FlightPathFTC(Law):
         res = None
         if free.size:
             pref = np.where(self._pref_free[free], est[free], self._pref[free])
-            share = t_cmd / n_eng
-            for j, k in enumerate(free):
-                if self.eff[k].kind == "engine":
-                    pref[j] = share
+            pref[self._is_eng[free]] = t_cmd / n_eng
             res = self.alloc.solve(B[:, free], v, lo[free] - base[free], hi[free] - base[free],
                                    preferred=pref - base[free],
                                    effort=self._effort[free])
@@ -723,16 +727,13 @@ class _FlightPathFTC(Law):
         # surfaces that are out hold their measured position (no command to chase)
         cmd = np.where(avail, u, pos)
         self.cmd = cmd
-        out = {}
-        for k, e in enumerate(self.eff):
-            if e.kind == "engine":
-                j = self.eng.index(k)
-                target = (cmd[k] / max(self.tmax, 1.0) - self.engine_model.idle) / (1.0 - self.engine_model.idle)
-                # lead on the spool's lag: the lever goes past the target by what the lag holds back
-                lever = self.spool[j] + s.engine_lead * (target - self.spool[j])
-                out[e.command] = self.lever[j] = _clip(lever, 0.0, 1.0)
-            else:
-                out[e.command] = float(cmd[k])
+        values = cmd.tolist()
+        out = {name: values[k] for name, k in self._surface_commands}
+        for j, (name, k) in enumerate(self._engine_commands):
+            target = (values[k] / max(self.tmax, 1.0) - self.engine_model.idle) / (1.0 - self.engine_model.idle)
+            # lead on the spool's lag: the lever goes past the target by what the lag holds back
+            lever = self.spool[j] + s.engine_lead * (target - self.spool[j])
+            out[name] = self.lever[j] = _clip(lever, 0.0, 1.0)
         out["flap_cmd"], out["gear_cmd"] = g["flaps"], g["gear"]
         if self.stab and s.stabilizer_cutout:
             out["stab_cutout2"] = out["stab_cutout3"] = self.cut
@@ -760,8 +761,7 @@ class _FlightPathFTC(Law):
                     for name, (out_j, rows, signs) in self._id_logs.items()})
             out.update(cached[1])
         else:
-            for name in ID_LOGS:
-                out[f"id_{name}"] = math.nan
+            out.update(_NO_ID_LOGS)
         return out
 
     # -- the envelope of the identified aircraft -----------------------------
