@@ -70,6 +70,7 @@ def test_a_truncated_run_file_runs_again_and_errors_retry_on_request(tmp_path):
 
 
 def test_the_summary_separates_runs_that_raised_from_runs_that_failed_their_criteria(tmp_path, capsys):
+    from afcs.campaign.runner import code_version
     from afcs.cli import main
 
     camp = get_campaign("ch47-envelope")
@@ -79,7 +80,8 @@ def test_the_summary_separates_runs_that_raised_from_runs_that_failed_their_crit
     # eight stored runs: one failed its criteria, one raised
     for k, (passed, error) in zip(keys, [(False, ""), (True, ""), (False, "ValueError: x")] + [(True, "")] * 5):
         pd.DataFrame([{"key": k, "scenario": camp.scenario, "reason": "error" if error else "completed",
-                       "passed": passed, "error": error}]).to_parquet(store / f"{k}.parquet", index=False)
+                       "passed": passed, "error": error, "code": code_version()}]).to_parquet(store / f"{k}.parquet",
+                                                                                            index=False)
     assert main(["campaign", "ch47-envelope", "--quick", "--out", str(tmp_path), "--no-progress"]) == 0
     out = capsys.readouterr().out
     assert "8 stored; 1 errored, 1 failed their criteria" in out, out
@@ -163,3 +165,53 @@ def test_fault_injection_a_killed_worker_or_client_costs_no_result(tmp_path):
         assert (again.skipped, again.ran) == (stored, 4 - stored)
         assert _table(again).equals(_table(clean))
         assert not list((out / "runs").glob(".*.tmp"))
+
+
+def test_stored_runs_of_another_code_version_run_again_unless_kept(tmp_path):
+    """A stored run carries the code version that made it; one from another version (or from before runs
+    carried one) is run again, or kept on request."""
+    from afcs.campaign.runner import code_version
+
+    bad = [RUNS[1]]                         # raises at once: cheap, and stored like any result
+    key = run_key("ch47-cable-failure", RUNS[1])
+    first = run_campaign("ch47-envelope", tmp_path, workers=1, runs=bad, progress=False)
+    assert first.table["code"].tolist() == [code_version()]
+    f = tmp_path / "runs" / f"{key}.parquet"
+
+    def store(code):
+        row = pd.read_parquet(f)
+        if code is None:
+            row = row.drop(columns="code")
+        else:
+            row["code"] = code
+        row.to_parquet(f, index=False)
+
+    store("0" * 16)
+    kept = run_campaign("ch47-envelope", tmp_path, runs=bad, progress=False, reuse_stale=True)
+    assert (kept.ran, kept.skipped, kept.stale) == (0, 1, 0) and kept.table["code"].tolist() == ["0" * 16]
+    for old in ("0" * 16, None):
+        store(old)
+        again = run_campaign("ch47-envelope", tmp_path, workers=1, runs=bad, progress=False)
+        assert (again.ran, again.skipped, again.stale) == (1, 0, 1)
+        assert again.table["code"].tolist() == [code_version()]
+        assert pd.read_parquet(f)["code"].tolist() == [code_version()]
+
+
+def test_the_code_version_follows_contents_not_times(tmp_path):
+    import os
+
+    from afcs.campaign.runner import tree_hash
+
+    (tmp_path / "m").mkdir()
+    (tmp_path / "m" / "a.py").write_text("x = 1\n")
+    (tmp_path / "b.xml").write_text("<a/>")
+    parts = [(tmp_path, "*.py"), (tmp_path, "*.xml")]
+    h = tree_hash(parts)
+    os.utime(tmp_path / "m" / "a.py", (1.0, 1.0))
+    assert tree_hash(parts) == h                                      # touched: the same
+    (tmp_path / "m" / "a.py").write_text("x = 2\n")
+    assert tree_hash(parts) != h                                      # edited
+    (tmp_path / "m" / "a.py").write_text("x = 1\n")
+    assert tree_hash(parts) == h
+    (tmp_path / "m" / "a.py").rename(tmp_path / "m" / "c.py")
+    assert tree_hash(parts) != h                                      # moved

@@ -542,7 +542,8 @@ def cmd_campaign(args):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", RuntimeWarning)
         res = run_campaign(camp, out, workers=args.workers, scheduler=args.scheduler, quick=args.quick,
-                           progress=not args.no_progress, retry_failed=args.retry_failed)
+                           progress=not args.no_progress, retry_failed=args.retry_failed,
+                           reuse_stale=args.reuse_stale)
     for w in caught:
         print(f"afcs: warning: {w.message}", file=sys.stderr)
     figures = {}
@@ -570,9 +571,10 @@ def cmd_campaign(args):
     if args.json:
         print(json.dumps(_jsonable(summary), indent=2))
     else:
-        print(f"{camp.name}: {summary['runs']} runs ({res.ran} now, {res.skipped} stored; {res.errored} errored, "
-              f"{res.failed_criteria} failed their criteria) in {res.wall_s:.1f} s on {res.workers} workers; "
-              f"results in {out}/results.parquet")
+        again = f", {res.stale} of them stored by another version of the code" if res.stale else ""
+        print(f"{camp.name}: {summary['runs']} runs ({res.ran} now{again}, {res.skipped} stored; {res.errored} "
+              f"errored, {res.failed_criteria} failed their criteria) in {res.wall_s:.1f} s on {res.workers} "
+              f"workers; results in {out}/results.parquet")
         if res.lost:
             print(f"{camp.name}: {res.lost} runs lost their worker and are not stored: run the campaign again",
                   file=sys.stderr)
@@ -1454,6 +1456,8 @@ def build_parser():
     s.add_argument("--quick", action="store_true", help="the campaign's small grid")
     s.add_argument("--retry-failed", action="store_true",
                    help="run again the stored runs that raised an error (not those that failed a criterion)")
+    s.add_argument("--reuse-stale", action="store_true",
+                   help="keep the stored runs another version of the code made (by default they run again)")
     s.add_argument("--json", action="store_true")
     s.add_argument("--no-progress", action="store_true")
     s.set_defaults(func=cmd_campaign)

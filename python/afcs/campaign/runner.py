@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import itertools
 import json
@@ -76,6 +77,45 @@ def run_key(scenario, params):
     return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 
+#: Distributions whose versions a run's results depend on, beside the package's code and models.
+CODE_DEPENDENCIES = ("jsbsim", "numpy", "scipy", "casadi", "daqp", "numba", "control")
+
+
+def tree_hash(parts):
+    """A 16-hex hash of the files matching each ``(folder, pattern)`` of `parts` (recursively): their paths
+    in their folder and their contents, not their times."""
+    h = hashlib.sha1()
+    for base, pattern in parts:
+        base = Path(base)
+        for f in sorted(base.rglob(pattern)):
+            h.update(f"{f.relative_to(base).as_posix()}\0".encode())
+            h.update(f.read_bytes())
+            h.update(b"\0")
+    return h.hexdigest()[:16]
+
+
+@functools.lru_cache(maxsize=None)
+def code_version():
+    """What a run's results depend on besides its parameters, as a 16-hex hash: the package's Python
+    source, the JSBSim root's models (``aircraft``, ``engine``, ``systems``) and the versions of
+    :data:`CODE_DEPENDENCIES`. Stored with each run (its ``code``): a campaign runs again the stored
+    runs another version made (:func:`run_campaign`). Computed once a process (a few tens of ms)."""
+    from importlib import metadata
+
+    from ..root import jsbsim_root
+
+    root = Path(jsbsim_root())
+    parts = [(Path(__file__).resolve().parent.parent, "*.py"), *((root / d, "*.xml") for d in
+                                                                 ("aircraft", "engine", "systems"))]
+    versions = []
+    for dist in CODE_DEPENDENCIES:
+        try:
+            versions.append(f"{dist}={metadata.version(dist)}")
+        except metadata.PackageNotFoundError:
+            versions.append(f"{dist}=-")
+    return hashlib.sha1(f"{tree_hash(parts)} {' '.join(versions)}".encode()).hexdigest()[:16]
+
+
 def _split(camp, params):
     """Scenario and parameters of one run (a grid may name the scenario)."""
     params = dict(params)
@@ -91,7 +131,7 @@ def _run_one(scenario, params, columns=()):
 
     t0 = time.perf_counter()
     row = {f"param.{k}": v for k, v in params.items()}
-    row.update(scenario=scenario, key=run_key(scenario, params))
+    row.update(scenario=scenario, key=run_key(scenario, params), code=code_version())
     ts = None
     try:
         res = get_scenario(scenario).run(**params)
@@ -126,6 +166,8 @@ class CampaignResult:
     workers : int
     unreadable : int
         Stored run files that did not read and were run again.
+    stale : int
+        Stored runs another version of the code made (:func:`code_version`), run again.
     lost : int
         Runs whose worker died (killed, out of memory) more than
         ``resubmit`` times: not stored, so the next call runs them.
@@ -143,11 +185,12 @@ class CampaignResult:
     unreadable: int = 0
     lost: int = 0
     resubmitted: int = 0
+    stale: int = 0
 
     def to_dict(self):
         return {"runs": len(self.table), "ran": self.ran, "skipped": self.skipped, "errored": self.errored,
-                "failed_criteria": self.failed_criteria, "unreadable": self.unreadable, "lost": self.lost,
-                "resubmitted": self.resubmitted, "wall_s": self.wall_s, "workers": self.workers}
+                "failed_criteria": self.failed_criteria, "unreadable": self.unreadable, "stale": self.stale,
+                "lost": self.lost, "resubmitted": self.resubmitted, "wall_s": self.wall_s, "workers": self.workers}
 
 
 def _write_parquet(df, path):
@@ -170,15 +213,17 @@ def _raised(table):
     return table["error"].fillna("").astype(str).str.len().gt(0)
 
 
-def _stored(store, retry_failed):
+def _stored(store, retry_failed, code=None):
     """Keys of the stored runs to keep: each file read whole; one that does not read is dropped.
 
-    Returns ``(keys, unreadable)``; with `retry_failed` the runs that raised
-    are dropped too (run again).
+    Returns ``(keys, unreadable, stale)``; with `retry_failed` the runs that raised
+    are dropped too (run again). With `code`, a run stored by another version of the code (or before
+    runs carried one) is stale: its key is in `stale`, not in `keys`, and its file stays until the run
+    again replaces it.
     """
     import pandas as pd
 
-    keys, unreadable = set(), 0
+    keys, unreadable, stale = set(), 0, set()
     for f in sorted(store.glob("*.parquet")):
         try:
             row = pd.read_parquet(f)
@@ -191,8 +236,11 @@ def _stored(store, retry_failed):
         if retry_failed and _raised(row).any():
             f.unlink()
             continue
+        if code is not None and ("code" not in row or not (row["code"] == code).all()):
+            stale.add(f.stem)
+            continue
         keys.add(f.stem)
-    return keys, unreadable
+    return keys, unreadable, stale
 
 
 class CampaignError(AfcsError):
@@ -223,7 +271,7 @@ def open_client(workers=None, scheduler=None, scheduler_timeout=10.0):
 
 
 def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progress=True, runs=None,
-                 retry_failed=False, scheduler_timeout=10.0, resubmit=2):
+                 retry_failed=False, scheduler_timeout=10.0, resubmit=2, reuse_stale=False):
     """Run a campaign's missing runs on Dask and gather all results.
 
     Parameters
@@ -250,6 +298,10 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
         How many times a run whose worker died is submitted again (after
         Dask's own rescheduling gave up). A run lost beyond that is not
         stored, with a RuntimeWarning: the next call runs it.
+    reuse_stale : bool
+        Keep the stored runs another version of the code made (:func:`code_version`); by default they
+        run again. A run whose worker runs another version than this process is stored with its
+        version, with a RuntimeWarning.
 
     Returns
     -------
@@ -266,10 +318,13 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
     keys = {run_key(*_split(camp, p)): p for p in todo_all}
     if camp.timeseries:
         (out / "timeseries").mkdir(parents=True, exist_ok=True)
-    done, unreadable = _stored(store, retry_failed)
+    code = code_version()
+    done, unreadable, stale = _stored(store, retry_failed, None if reuse_stale else code)
     todo = [(k, p) for k, p in keys.items() if k not in done]
+    stale &= set(keys)
+    n_stale = len(stale)
     t0 = time.perf_counter()
-    ran = lost = resubmitted = 0
+    ran = lost = resubmitted = foreign = 0
     n_workers = 0
     if todo:
         client, cluster = open_client(workers, scheduler, scheduler_timeout)
@@ -311,6 +366,8 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
                     _write_parquet(ts, out / "timeseries" / f"{row['key']}.parquet")
                 # the run's record last: it is what marks the run done
                 _write_parquet(pd.DataFrame([row]), store / f"{row['key']}.parquet")
+                stale.discard(row["key"])
+                foreign += row.get("code") != code
                 ran += 1
                 if bar is not None:
                     bar.update(1)
@@ -320,7 +377,12 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
             client.close()
             if cluster is not None:
                 cluster.close()
-    files = [store / f"{k}.parquet" for k in keys if (store / f"{k}.parquet").is_file()]
+    if foreign:
+        warnings.warn(f"campaign: {foreign} runs came from workers running another version of the code than "
+                      f"this process ({code}): stored with theirs, the next campaign runs them again",
+                      RuntimeWarning, stacklevel=2)
+    # a stale run not run again (its worker lost) is no result of this code: left out of the table
+    files = [store / f"{k}.parquet" for k in keys if k not in stale and (store / f"{k}.parquet").is_file()]
     table = pd.concat([pd.read_parquet(f) for f in files], ignore_index=True) if files else pd.DataFrame()
     errored = failed_criteria = 0
     if not table.empty:
@@ -329,7 +391,7 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
         errored = int(err.sum())
         failed_criteria = int((~err & ~table["passed"].astype(bool)).sum())
     return CampaignResult(table, ran, len(keys) - len(todo), errored, failed_criteria, time.perf_counter() - t0,
-                          n_workers, unreadable, lost, resubmitted)
+                          n_workers, unreadable, lost, resubmitted, n_stale)
 
 
 #: Columns of a RECOVER run kept for the comparison figures.
