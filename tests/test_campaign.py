@@ -213,5 +213,12 @@ def test_the_code_version_follows_contents_not_times(tmp_path):
     assert tree_hash(parts) != h                                      # edited
     (tmp_path / "m" / "a.py").write_text("x = 1\n")
     assert tree_hash(parts) == h
+    (tmp_path / "m" / "a.py").write_bytes(b"x = 1\r\n")
+    assert tree_hash(parts) == h                                      # a CRLF checkout of the same
+    (tmp_path / "m" / ".#a.py").symlink_to(tmp_path / "nowhere")      # an editor's lock: a broken link
+    (tmp_path / ".cache").mkdir()
+    (tmp_path / ".cache" / "d.py").write_text("y = 1\n")
+    assert tree_hash(parts) == h                                      # hidden: left out
     (tmp_path / "m" / "a.py").rename(tmp_path / "m" / "c.py")
     assert tree_hash(parts) != h                                      # moved
+    assert tree_hash(parts[::-1]) != tree_hash(parts)                 # each part counts as itself

@@ -82,14 +82,20 @@ CODE_DEPENDENCIES = ("jsbsim", "numpy", "scipy", "casadi", "daqp", "numba", "con
 
 
 def tree_hash(parts):
-    """A 16-hex hash of the files matching each ``(folder, pattern)`` of `parts` (recursively): their paths
-    in their folder and their contents, not their times."""
+    """A 16-hex hash of the files matching each ``(folder, pattern)`` of `parts` (recursively): which part,
+    their paths in their folder and their contents (line ends as ``\\n``), not their times. Hidden files
+    and folders (an editor's lock or backup) and what is not a regular file are left out; the order is the
+    paths' own, whatever the file system's."""
     h = hashlib.sha1()
-    for base, pattern in parts:
+    for i, (base, pattern) in enumerate(parts):
         base = Path(base)
-        for f in sorted(base.rglob(pattern)):
-            h.update(f"{f.relative_to(base).as_posix()}\0".encode())
-            h.update(f.read_bytes())
+        files = {f.relative_to(base).as_posix(): f for f in base.rglob(pattern)}
+        for rel in sorted(files):
+            f = files[rel]
+            if any(p.startswith(".") for p in rel.split("/")) or not f.is_file():
+                continue
+            h.update(f"{i}:{rel}\0".encode())
+            h.update(f.read_bytes().replace(b"\r\n", b"\n"))
             h.update(b"\0")
     return h.hexdigest()[:16]
 
@@ -97,16 +103,17 @@ def tree_hash(parts):
 @functools.lru_cache(maxsize=None)
 def code_version():
     """What a run's results depend on besides its parameters, as a 16-hex hash: the package's Python
-    source, the JSBSim root's models (``aircraft``, ``engine``, ``systems``) and the versions of
+    source and data (``*.py``, ``*.json``), the JSBSim root's models and scripts (the XML of
+    ``aircraft``, ``engine``, ``systems`` and ``scripts``) and the versions of
     :data:`CODE_DEPENDENCIES`. Stored with each run (its ``code``): a campaign runs again the stored
     runs another version made (:func:`run_campaign`). Computed once a process (a few tens of ms)."""
     from importlib import metadata
 
     from ..root import jsbsim_root
 
-    root = Path(jsbsim_root())
-    parts = [(Path(__file__).resolve().parent.parent, "*.py"), *((root / d, "*.xml") for d in
-                                                                 ("aircraft", "engine", "systems"))]
+    root, pkg = Path(jsbsim_root()), Path(__file__).resolve().parent.parent
+    parts = [(pkg, "*.py"), (pkg, "*.json"), *((root / d, "*.xml") for d in ("aircraft", "engine", "systems",
+                                                                              "scripts"))]
     versions = []
     for dist in CODE_DEPENDENCIES:
         try:
@@ -131,9 +138,10 @@ def _run_one(scenario, params, columns=()):
 
     t0 = time.perf_counter()
     row = {f"param.{k}": v for k, v in params.items()}
-    row.update(scenario=scenario, key=run_key(scenario, params), code=code_version())
+    row.update(scenario=scenario, key=run_key(scenario, params), code="")
     ts = None
     try:
+        row["code"] = code_version()
         res = get_scenario(scenario).run(**params)
         row.update({f"metric.{k}": float(v) for k, v in res.metrics.items()})
         row.update(reason=res.reason, passed=bool(res.passed), error="")
@@ -154,8 +162,9 @@ class CampaignResult:
     Attributes
     ----------
     table : pandas.DataFrame
-        One row per run: ``param.*``, ``metric.*``, ``reason``, ``passed``,
-        ``error``, ``wall_s``.
+        One row per run: ``param.*``, ``metric.*``, ``scenario``, ``key``,
+        ``code`` (:func:`code_version`), ``reason``, ``passed``, ``error``,
+        ``wall_s``.
     ran, skipped : int
         Runs done now, and found stored.
     errored, failed_criteria : int
@@ -167,7 +176,8 @@ class CampaignResult:
     unreadable : int
         Stored run files that did not read and were run again.
     stale : int
-        Stored runs another version of the code made (:func:`code_version`), run again.
+        Of the runs done now, those stored before by another version of the code
+        (:func:`code_version`).
     lost : int
         Runs whose worker died (killed, out of memory) more than
         ``resubmit`` times: not stored, so the next call runs them.
@@ -322,7 +332,7 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
     done, unreadable, stale = _stored(store, retry_failed, None if reuse_stale else code)
     todo = [(k, p) for k, p in keys.items() if k not in done]
     stale &= set(keys)
-    n_stale = len(stale)
+    n_stale = len(stale)            # less those not run again (lost), below
     t0 = time.perf_counter()
     ran = lost = resubmitted = foreign = 0
     n_workers = 0
@@ -377,10 +387,12 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
             client.close()
             if cluster is not None:
                 cluster.close()
+    n_stale -= len(stale)
     if foreign:
+        then = "kept by a campaign with reuse_stale" if reuse_stale else \
+            "the next campaign runs them again (with the same workers, again: keep them with reuse_stale)"
         warnings.warn(f"campaign: {foreign} runs came from workers running another version of the code than "
-                      f"this process ({code}): stored with theirs, the next campaign runs them again",
-                      RuntimeWarning, stacklevel=2)
+                      f"this process ({code}): stored with theirs; {then}", RuntimeWarning, stacklevel=2)
     # a stale run not run again (its worker lost) is no result of this code: left out of the table
     files = [store / f"{k}.parquet" for k in keys if k not in stale and (store / f"{k}.parquet").is_file()]
     table = pd.concat([pd.read_parquet(f) for f in files], ignore_index=True) if files else pd.DataFrame()
@@ -390,6 +402,9 @@ def run_campaign(campaign, out, workers=None, scheduler=None, quick=False, progr
         err = _raised(table)
         errored = int(err.sum())
         failed_criteria = int((~err & ~table["passed"].astype(bool)).sum())
+    elif (out / "results.parquet").exists():
+        # no run of this campaign is stored (none yet, or only stale ones): no gathered table either
+        (out / "results.parquet").unlink()
     return CampaignResult(table, ran, len(keys) - len(todo), errored, failed_criteria, time.perf_counter() - t0,
                           n_workers, unreadable, lost, resubmitted, n_stale)
 
