@@ -252,16 +252,17 @@ class FlightPathReconstruction:
         imu, meas, s = self._imu, self._meas, self.s
         imu[:] = [m[n] for n in INPUTS]
         meas[:] = [m[n] for n in MEASUREMENTS]
-        x, P, y, nis, ok = _kernels().reconstruction_step(self.x, self.P, imu, meas, self.g, self.dt, self.Q,
-                                                          self.R,
-                                                          s.wind_gate, s.wind_reset, self._k1, self._k2, self._A,
-                                                          self._h, self._H)
+        # the prediction, the covariance, the gain (with the wind gate) and the correction in one call
+        kern = _kernels()
+        x, P, y, nis, ok = kern.reconstruction_step(self.x, self.P, imu, meas, self.g, self.dt, self.Q, self.R,
+                                                    s.wind_gate, s.wind_reset, self._k1, self._k2, self._A, self._h,
+                                                    self._H)
         if not ok:
             raise ParameterError("flight-path reconstruction: innovation covariance not positive")
         self.x, self.P = x, P
         f = imu[:3] - x[6:9]
         om = imu[3:] - x[9:12]
-        vt, alpha, beta = _kernels().air_data(x, self._c)
+        vt, alpha, beta = kern.air_data(x, self._c)
         return Reconstruction(x.copy(), f, om, vt, alpha, beta, y, float(nis))
 
     def current(self, m, last):
