@@ -35,10 +35,12 @@ import numpy as np
 from scipy.linalg.lapack import dposv as _dposv
 
 from ..errors import ParameterError
+from ..lazy import module_on_first_use
 
 METHODS = ("qp", "rpi")
-#: The compiled kernels' and DAQP's modules, once the first "qp" allocation has imported them.
-_QP_MODULES = [None, None]
+# numba's and DAQP's modules: loaded by the first "qp" allocation, not to list the scenarios
+_kernels = module_on_first_use(".allocation_kernels", __package__)
+_daqp_module = module_on_first_use("daqp", None)
 #: Ratio of the weights of successive priority groups in the single weighted QP.
 PRIORITY_RATIO = 1e2
 
@@ -117,7 +119,7 @@ class Allocator:
         ends = np.cumsum([len(g) for g in self.priorities]).tolist()
         self._spans = list(zip([0, *ends[:-1]], ends))
         if self.method == "qp":
-            import daqp  # noqa: F401  (fail early if missing)
+            _daqp_module()                      # fail early if missing
 
     def solve(self, B, v, lower, upper, preferred=None, effort=None):
         """Allocate demand `v` (m) over effectors with effectiveness `B` (m x n) in [lower, upper].
@@ -178,19 +180,19 @@ class Allocator:
         m, n = B.shape
         if n != self._n:
             self._workspace(n)
-        ak, daqp = _QP_MODULES
+        ak = _kernels()
         ws, H, f, A, bu, bl = self._ws, self._H, self._f, self._A, self._bu, self._bl
         ak.prepare(ws, B, v, lower, upper, lower if preferred is None else preferred, preferred is not None,
                    lower if effort is None else effort, effort is not None, self.w, self._gamma, self.effort)
         # one weighted least-squares QP: enough whenever the whole demand is attainable
-        x = self._daqp(daqp, H, f, A[:0], self._hi, self._lo, self._senses[n])
+        x = self._daqp(H, f, A[:0], self._hi, self._lo, self._senses[n])
         if x is None or not ak.attains(ws, x, m, n):
             # otherwise exact priorities: each group's least squares with the groups before it held
             # (to a small slack) at what they attained
             u = ak.clipped_preferred(ws, m, n) if x is None else x
             for start, stop in self._spans:
                 c = ak.group_problem(ws, m, n, self._order, start, stop, u)
-                x = self._daqp(daqp, H, f, A[:start], bu[:c], bl[:c], self._senses[c])
+                x = self._daqp(H, f, A[:start], bu[:c], bl[:c], self._senses[c])
                 if x is None:
                     break
                 u = x
@@ -199,14 +201,7 @@ class Allocator:
 
     def _workspace(self, n):
         """The compiled QPs' workspace for `n` effectors, and the views of it DAQP is handed."""
-        import daqp
-
-        from . import allocation_kernels as ak
-
-        # the modules kept: an import statement a step costs a microsecond (numba's is loaded here, not
-        # to list the scenarios)
-        _QP_MODULES[:] = ak, daqp
-        parts, size = ak.layout(self.m, n)
+        parts, size = _kernels().layout(self.m, n)
         ws = np.zeros(size)
 
         def view(name, shape=None):
@@ -227,7 +222,9 @@ class Allocator:
         return state
 
     @staticmethod
-    def _daqp(daqp, H, f, A, bu, bl, sense):
+    def _daqp(H, f, A, bu, bl, sense):
+        """DAQP on ``bl <= (x, A x) <= bu``; None if it does not converge."""
+        daqp = _daqp_module()
         x, _, flag, _ = daqp.solve(H, f, A, bu, bl, sense)
         if flag < 1:
             # a nearly singular Hessian (fewer virtual controls than effectors): DAQP's proximal

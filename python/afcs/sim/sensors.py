@@ -26,18 +26,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..errors import ParameterError
+from ..lazy import module_on_first_use
 
 
-#: The compiled measurement (:func:`afcs.sim.sensor_kernels.measure`), once a suite has measured.
-_KERNEL = [None]
-
-
-def _kernel():
-    """Load the compiled measurement (numba's: by a run, not to list the scenarios)."""
-    from .sensor_kernels import measure
-
-    _KERNEL[0] = measure
-    return measure
+# the compiled measurement (numba's: loaded by a run, not to list the scenarios)
+_kernels = module_on_first_use(".sensor_kernels", __package__)
 
 
 @dataclass(frozen=True)
@@ -234,9 +227,9 @@ class SensorSuite:
         if zi >= len(self._z):
             self._z, zi = self._rng.standard_normal((self.BLOCK, self._per_step)), 0
         self._zi = zi + 1
-        (_KERNEL[0] or _kernel())(self._buf, k, self._delay, self.bias, self.drift, self._phi_m, self._q_m,
-                                  self._noise, self._drawn, self._any_markov, self._any_noise, self._z[zi], self._q_idx,
-                                  self._q_res, self._pi_idx, self._2pi_idx, self._out)
+        _kernels().measure(self._buf, k, self._delay, self.bias, self.drift, self._phi_m, self._q_m, self._noise,
+                           self._drawn, self._any_markov, self._any_noise, self._z[zi], self._q_idx, self._q_res,
+                           self._pi_idx, self._2pi_idx, self._out)
         return self._out.tolist()
 
 
