@@ -48,12 +48,17 @@ def test_the_compiled_model_flies_the_profile_as_jsbsim_did(problem):
 def test_the_discrete_sensitivities_are_cvodes_s(problem):
     """The tuning's LTV models (variational equations discretised exactly at 8 substeps) against CVODES'
     forward sensitivities over the profile: within 1 % of each output's largest sensitivity (0.5-0.7 %
-    measured), at the nominal gains and away from them."""
-    cv = Flight(problem.model, problem.times, problem.inputs, OUTPUTS, vary=TUNED)
+    measured), at the nominal gains and away from them.
+
+    The outputs' reference is CVODES at 1e-8 without sensitivities; the sensitivities' at 1e-6, which are
+    within 2.6e-4 of each output's largest sensitivity of those at 1e-8 (measured at the nominal gains),
+    forty times inside the 1 % checked, in half the time."""
+    cv_y = Flight(problem.model, problem.times, problem.inputs, OUTPUTS, tol=1e-8)
+    cv_s = Flight(problem.model, problem.times, problem.inputs, OUTPUTS, vary=TUNED, tol=1e-6)
     for g in (problem.nominal, problem.nominal * np.array([1.5, 0.5, 1.2])):
         lin = problem.linearise(g)
-        ref = cv(problem.x0, problem._p(g))
-        assert np.abs(lin.y0 - ref.y).max() < 1e-5
+        assert np.abs(lin.y0 - cv_y(problem.x0, problem._p(g)).y).max() < 1e-5
+        ref = cv_s(problem.x0, problem._p(g))
         scale = np.abs(ref.S).max(axis=0)
         assert np.all(np.abs(lin.S - ref.S).max(axis=0) < 0.01 * scale)
 

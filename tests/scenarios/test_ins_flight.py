@@ -1,11 +1,10 @@
 """ins-flight (issue 21): the loosely coupled INS on the B747RECOVER's truth, an outage over the turn."""
 
 import math
-import subprocess
-import sys
 
 import pytest
 
+from afcs.cli import main
 from afcs.nav.errors import STATES
 from afcs.scenarios import get_scenario
 
@@ -35,13 +34,14 @@ def test_ins_flight_meets_its_criteria_and_the_turn_reveals_the_heading_error():
     assert all(math.isfinite(v) for v in z) and max(abs(v) for v in z) < 5.0
 
 
-def test_bad_navigation_parameters_are_exit_2_and_one_line():
+def test_bad_navigation_parameters_are_exit_2_and_one_line(capsys):
+    # the command's entry point in this process (tests/test_cli.py runs `python -m afcs.cli` itself)
     for args, message in ((["-p", "imu=automotive"], "unknown IMU grade 'automotive'"),
                           (["-p", "gnss=galileo"], "unknown GNSS receiver 'galileo'"),
                           (["-p", "gnss_hz=3"], "not a divisor"),
                           (["-p", "imu_hz=50"], "not a divisor of the simulation's 120 Hz"),
                           (["-p", "outage_start=280", "-p", "duration=300"], "outside the run")):
-        p = subprocess.run([sys.executable, "-m", "afcs.cli", "run", "ins-flight", "--no-progress", *args],
-                           capture_output=True, text=True, timeout=120)
-        lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
-        assert p.returncode == 2 and len(lines) == 1 and message in lines[0], (args, p.stderr)
+        rc = main(["run", "ins-flight", "--no-progress", *args])
+        err = capsys.readouterr().err
+        lines = [ln for ln in err.splitlines() if ln.strip()]
+        assert rc == 2 and len(lines) == 1 and message in lines[0], (args, err)
