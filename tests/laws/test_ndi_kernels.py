@@ -1,5 +1,5 @@
-"""The compiled effector bounds of the fault-tolerant laws (afcs.laws.ndi_kernels) against the NumPy
-expressions they replaced: bit for bit the same."""
+"""The compiled passes of the fault-tolerant laws (afcs.laws.ndi_kernels) against the NumPy expressions they
+replaced: bit for bit the same."""
 
 import numpy as np
 
@@ -7,7 +7,7 @@ from afcs.laws.ndi_kernels import effector_bounds
 
 
 def _bounds(lower, upper, rate, power, pos, is_eng, engine_out, limits, enables, idle, tmax, window, engine_window):
-    """The interpreted bounds, as afcs.laws.ndi._FlightPathFTC._limits computed them."""
+    """The interpreted bounds, as afcs.laws.ndi._FlightPathFTC computed them before its compiled effector pass."""
     lo, hi = lower.copy(), upper.copy()
     for k, lim in limits:
         lo[k], hi[k] = max(lo[k], -lim), min(hi[k], lim)
@@ -45,3 +45,127 @@ def test_effector_bounds_are_the_interpreted_ones_bit_for_bit():
                         0.1, 0.5, lo, hi, avail)
         assert lo.tobytes() == ref[0].tobytes() and hi.tobytes() == ref[1].tobytes()
         assert (avail == ref[2]).all()
+
+
+def _interpreted_effector_step(mon, vals, n, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, spool, lever,
+                               timer, engine_out, a_spool, spool_step, tmax, dt, const, is_eng, idle, window,
+                               engine_window):
+    """The effector pass as afcs.laws.ndi._FlightPathFTC.step computed it in NumPy (before effector_step)."""
+    pos = vals[:n].copy()
+    power = np.ones(n)
+    o = n
+    power[power_k] = vals[o:o + len(power_k)]
+    o += len(power_k)
+    lim_v = vals[o:o + len(limit_k)]
+    en_v = vals[o + len(limit_k):o + len(limit_k) + len(enable_k)]
+    failed_s = mon.update(cmd[surf], pos[surf], power[surf])
+    failed = np.zeros(n, bool)
+    failed[surf] = failed_s
+    spool[:] = spool + np.minimum(np.maximum(a_spool * (lever - spool), -spool_step), spool_step)
+    est = pos.copy()
+    est[surf] = mon.expected
+    est[eng] = tmax * (idle + (1.0 - idle) * spool)
+    lo, hi, avail = _bounds(const[0], const[1], const[2], power, est, is_eng, engine_out, zip(limit_k, lim_v),
+                            zip(enable_k, en_v), idle, tmax, window, engine_window)
+    for j, k in enumerate(eng):
+        short = est[k] - pos[k] > 0.25 * tmax
+        timer[j] = timer[j] + dt if short else 0.0
+        if timer[j] >= 1.0:
+            engine_out[k] = True
+        if engine_out[k]:
+            avail[k] = False
+    avail &= ~failed
+    stab_failed, elevator_left = bool(failed[stab].any()), bool(avail[elev].any())
+    est[engine_out] = pos[engine_out]
+    return (pos, power, est, lo, hi, avail, failed), (stab_failed, elevator_left, int(avail[eng].sum()),
+                                                       float(est[eng].sum()))
+
+
+def test_the_effector_pass_is_the_interpreted_one_bit_for_bit():
+    """effector_step (the monitor, the spools, the bounds, the engines out in one pass) against the NumPy
+    expressions it replaced, on two monitors stepped alike: surfaces that stop following their commands
+    (found failed, a stabiliser among them), engines that fall short of their spools (found out), power
+    shares and lockouts that come and go, NaN positions."""
+    from afcs.fdd.effectors import EffectorMonitor, MonitorSettings
+    from afcs.laws.ndi_kernels import effector_step
+
+    rng = np.random.default_rng(11)
+    n, ns = 19, 15
+    surf, eng = np.arange(ns), np.arange(ns, n)
+    stab, elev = np.array([14]), np.array([4, 5, 6, 7])
+    is_eng = np.zeros(n, bool)
+    is_eng[ns:] = True
+    const = np.vstack([-rng.uniform(0.1, 0.5, n), rng.uniform(0.1, 0.5, n), rng.uniform(0.01, 1.2, n)])
+    power_k, limit_k, enable_k = np.array([0, 1, 4, 5, 8, 14]), np.array([9, 10]), np.array([0, 3])
+    dt, tmax, idle = 0.025, 2.0e5, 0.05
+    sets = [MonitorSettings(threshold=0.01, confirm=0.3, delay=0.05)] * (ns - 1) + [MonitorSettings(threshold=0.002)]
+    lag, rate = rng.uniform(5, 20, ns), rng.uniform(0.02, 1.0, ns)
+    mons = [EffectorMonitor(lag, rate, dt, sets) for _ in range(2)]
+    start = rng.normal(size=ns) * 0.05
+    for mon in mons:
+        mon.reset(start)
+    state = [(rng.uniform(0.3, 0.6, 4), np.zeros(4), np.zeros(n, bool)) for _ in range(2)]
+    state[1] = tuple(a.copy() for a in state[0])
+    stuck = rng.normal(size=ns) * 0.05
+    thrust = np.full(4, 1.0e5)
+    found = {"failed": 0, "out": 0, "stab": 0}
+    for k in range(2000):
+        cmd = np.concatenate([rng.normal(size=ns) * 0.1, rng.uniform(1e4, 2e5, 4)])
+        lever = rng.uniform(0.0, 1.0, 4)
+        pos = cmd.copy()
+        pos[:ns] = np.where(np.arange(ns) % 5 == k // 400, stuck, cmd[:ns] + rng.normal(size=ns) * 1e-3)
+        thrust = np.where(np.arange(4) == 2, 0.0, thrust + rng.normal(size=4) * 1e3) if k > 600 else thrust
+        pos[ns:] = thrust
+        if k % 97 == 0:
+            pos[3] = np.nan
+        vals = np.concatenate([pos, np.where(rng.uniform(size=6) < 0.05, 0.0, 1.0), rng.uniform(0.05, 0.6, 2),
+                               rng.choice([0.0, 1.0], 2)])
+        spool, timer, out = state[0]
+        ref, flags = _interpreted_effector_step(mons[0], vals, n, surf, eng, power_k, limit_k, enable_k, stab, elev,
+                                                cmd, spool, lever, timer, out, 0.3, 0.1 * dt, tmax, dt, const,
+                                                is_eng, idle, 0.1, 0.5)
+        spool, timer, out = state[1]
+        got = tuple(np.empty(n) for _ in range(5)) + (np.empty(n, bool), np.empty(n, bool))
+        mon = mons[1]
+        mk, mdt, mt = mon.begin_step()
+        mk, *flags2 = effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, spool, lever,
+                                    timer, out, 0.3, 0.1 * dt, tmax, dt, mon.arrays(), mk, mdt, mt, const, is_eng,
+                                    idle, 0.1, 0.5, *got)
+        mon.end_step(mk)
+        for a, b in zip(ref, got):
+            assert a.tobytes() == b.tobytes(), k
+        assert tuple(flags2) == flags, k
+        for a, b in zip(state[0], state[1]):
+            assert a.tobytes() == b.tobytes(), k
+        assert mons[0].expected.tobytes() == mon.expected.tobytes() and mons[0]._k == mon._k
+        assert np.array_equal(mons[0].failed_at, mon.failed_at, equal_nan=True) and mons[0].t == mon.t
+        found["failed"] = max(found["failed"], int(ref[6].sum()))
+        found["out"] = max(found["out"], int(state[0][2].sum()))
+        found["stab"] |= flags[0]
+    # the cases were there to be compared: surfaces found failed, a stabiliser among them, an engine out
+    assert found["failed"] >= 3 and found["out"] >= 1 and found["stab"]
+
+
+def test_the_allocation_problem_is_the_interpreted_one_bit_for_bit():
+    """allocation_problem (the available effectors' problem about the inversion's base) against the NumPy
+    fancy indexing it replaced."""
+    from afcs.laws.ndi_kernels import allocation_problem
+
+    rng = np.random.default_rng(12)
+    n = 19
+    is_eng = np.zeros(n, bool)
+    is_eng[15:] = True
+    pref, pref_free = rng.normal(size=n), rng.uniform(size=n) < 0.5
+    effort = rng.uniform(0.1, 2.0, n)
+    for k in range(500):
+        avail = rng.uniform(size=n) < (0.0 if k == 0 else 0.8)
+        est, base, lo, hi = (rng.normal(size=n) for _ in range(4))
+        B = rng.normal(size=(4, n))
+        share = rng.uniform(1e4, 2e5)
+        free = np.flatnonzero(avail)
+        p = np.where(pref_free[free], est[free], pref[free])
+        p[is_eng[free]] = share
+        ref = (free, B[:, free], lo[free] - base[free], hi[free] - base[free], p - base[free], effort[free])
+        got = allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, effort, share)
+        for a, b in zip(ref, got):
+            assert a.shape == b.shape and np.ascontiguousarray(a).tobytes() == b.tobytes(), k

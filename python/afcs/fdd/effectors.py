@@ -127,5 +127,25 @@ class EffectorMonitor:
             self.dt, self._confirm_eps, self.failed, self.failed_at, self.t)
         return self.failed
 
+    def arrays(self):
+        """The arrays :func:`afcs.fdd.kernels.monitor_update` steps in place, in its order: ``(rate_dt, a,
+        expected, hist, lag_steps, threshold, timer, confirm_eps, failed, failed_at)``.
+
+        For a compiled caller that runs the monitor inside its own step
+        (:func:`afcs.laws.ndi_kernels.effector_step`), between :meth:`begin_step` and :meth:`end_step`.
+        Each :meth:`reset` makes them anew.
+        """
+        return (self._rate_dt, self._a, self.expected, self._hist, self._lag_steps, self.threshold, self.timer,
+                self._confirm_eps, self.failed, self.failed_at)
+
+    def begin_step(self):
+        """A step run by a compiled caller: the clock advanced; returns ``(k, dt, t)`` for the kernel."""
+        self.t += self.dt
+        return self._k, self.dt, self.t
+
+    def end_step(self, k):
+        """The step a compiled caller ran ends: `k` is the history row the kernel returned."""
+        self._k = k
+
 
 __all__ = ["EffectorMonitor", "MonitorSettings"]

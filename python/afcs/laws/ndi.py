@@ -42,6 +42,7 @@ biases. Angles in rad, SI throughout.
 from __future__ import annotations
 
 import math
+import operator
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -452,8 +453,19 @@ class _FlightPathFTC(Law):
         self._enable_idx = [(k, e.enable) for k, e in enumerate(eff) if e.enable]
         self._limit_k = np.array([k for k, _ in self._limit_idx], dtype=np.int64)
         self._enable_k = np.array([k for k, _ in self._enable_idx], dtype=np.int64)
-        self._limit_v, self._enable_v = np.zeros(len(self._limit_k)), np.zeros(len(self._enable_k))
-        _kernels()                                      # loaded with the law, not at a run's first step
+        self._elevators = [k for k in self.surf if eff[k].name.startswith("elevator")]
+        # what a step's effector pass reads (positions, power shares, limits, lockouts) and works on
+        reads = (*self._pos_names, *(n for _, n in self._power_idx), *(n for _, n in self._limit_idx),
+                 *(n for _, n in self._enable_idx))
+        # (one name twice if there is only one: itemgetter gives a tuple from two names; the kernel reads by
+        # offsets and leaves the second)
+        self._effector_reads = operator.itemgetter(*(reads if len(reads) > 1 else reads * 2))
+        index = lambda ks: np.array(ks, dtype=np.int64)          # noqa: E731
+        self._effector_index = (index(self.surf), index(self.eng), index([k for k, _ in self._power_idx]),
+                                self._limit_k, self._enable_k, index(self.stab), index(self._elevators))
+        self._effector_const = np.vstack([self._lower, self._upper, self._rate])
+        # the compiled passes, loaded with the law (not at a run's first step)
+        self._effector_step, self._allocation_problem = _kernels().effector_step, _kernels().allocation_problem
         self._pref = np.array([e.preferred if e.preferred is not None else 0.0 for e in eff])
         self._pref_free = np.array([e.preferred is None for e in eff])
         self._effort = np.array([e.effort for e in eff])
@@ -473,7 +485,6 @@ class _FlightPathFTC(Law):
         acts[6:, 3:6] = ctl > 0.02 * ctl[:len(self.surf)].max(axis=0)
         acts[6 + len(self.surf):, 3:6] = True          # the engines' arms: every axis
         self._acts = acts
-        self._elevators = [k for k in self.surf if eff[k].name.startswith("elevator")]
         self._projection = None
         self._eff_cache = {}
         self._id_values = None          # (theta, the logged identified parameters), made once per theta
@@ -487,20 +498,6 @@ class _FlightPathFTC(Law):
         self.events = {}
 
     # -- helpers ------------------------------------------------------------
-    def _limits(self, m, pos, tmax, power):
-        """Travel and rate bounds of every effector now (rate windows about `pos`), and its availability."""
-        n = len(self.eff)
-        lo, hi, avail = np.empty(n), np.empty(n), np.empty(n, bool)
-        lim_k, lim_v, en_k, en_v = self._limit_k, self._limit_v, self._enable_k, self._enable_v
-        for j, (_, name) in enumerate(self._limit_idx):
-            lim_v[j] = m[name]
-        for j, (_, name) in enumerate(self._enable_idx):
-            en_v[j] = m[name]
-        _kernels().effector_bounds(self._lower, self._upper, self._rate, power, pos, self._is_eng, self._engine_out,
-                                   lim_k, lim_v, en_k, en_v, self.engine_model.idle, tmax, self.s.window,
-                                   self.s.engine_window, lo, hi, avail)
-        return lo, hi, avail
-
     def reset(self, t0, m):
         self.guidance.reset(t0, m)
         self.events = self.guidance.events
@@ -555,33 +552,21 @@ class _FlightPathFTC(Law):
         if t - self._tmax_t >= 1.0:
             self.tmax = float(self.engine_model.max_thrust(m["h"], m["vt"]))
             self._tmax_t = t
-        pos = np.array([m[n] for n in self._pos_names])
-        power = np.ones(len(self.eff))
-        for k, name in self._power_idx:
-            power[k] = m[name]
-        failed_s = self.monitor.update(self.cmd[self.surf], pos[self.surf], power[self.surf])
-        failed = np.zeros(len(self.eff), bool)
-        failed[self.surf] = failed_s
-        # where each effector is, as the law's actuator and spool models say (a position
-        # sensor's bias must not walk a redundant surface away); measured once it is out
-        em = self.engine_model
-        step = np.minimum(np.maximum(self._a_spool * (self.lever - self.spool), -em.rate * dt), em.rate * dt)
-        self.spool = self.spool + step
-        est = pos.copy()
-        est[self.surf] = self.monitor.expected
-        est[self.eng] = self.tmax * (em.idle + (1.0 - em.idle) * self.spool)
-        lo, hi, avail = self._limits(m, est, self.tmax, power)
-        # an engine that gives a quarter of its maximum thrust less than its spool model for a
-        # second is out (separated, flamed out): latched
-        for j, k in enumerate(self.eng):
-            short = est[k] - pos[k] > 0.25 * self.tmax
-            self._engine_timer[j] = self._engine_timer[j] + dt if short else 0.0
-            if self._engine_timer[j] >= 1.0:
-                self._engine_out[k] = True
-            if self._engine_out[k]:
-                avail[k] = False
-        avail &= ~failed
-        if self.stab and s.stabilizer_cutout and failed[self.stab].any():
+        # where each effector is, as the law's actuator and spool models say (a position sensor's bias
+        # must not walk a redundant surface away), what it may do, and which are out: one compiled pass
+        # (the monitor, the spools, the bounds; an engine that gives a quarter of its maximum thrust
+        # less than its spool model for a second is out, latched)
+        em, mon = self.engine_model, self.monitor
+        pos, power, est, lo, hi = (np.empty(len(self.eff)) for _ in range(5))
+        avail, failed = np.empty(len(self.eff), bool), np.empty(len(self.eff), bool)
+        mon_k, mon_dt, mon_t = mon.begin_step()
+        mon_k, stab_failed, elevator_left, n_eng, thrust_now = self._effector_step(
+            np.array(self._effector_reads(m), dtype=float), *self._effector_index, self.cmd, self.spool, self.lever,
+            self._engine_timer, self._engine_out, self._a_spool, em.rate * dt, self.tmax, dt, mon.arrays(), mon_k,
+            mon_dt, mon_t, self._effector_const, self._is_eng, em.idle, s.window, s.engine_window, pos, power, est,
+            lo, hi, avail, failed)
+        mon.end_step(mon_k)
+        if self.stab and s.stabilizer_cutout and stab_failed:
             self.cut = 1.0
         qbar = m["qbar"]
         if self.ident is not None and estimate:
@@ -645,8 +630,7 @@ class _FlightPathFTC(Law):
             self._pilot[0], self._pilot[1] = g["phi_cmd"], gamma_c
         e_g = gamma_c - gamma
         # no elevator left: pitch only at the stabiliser's trim rate, so the loops slow down
-        elevators = self._elevators
-        slow = bool(elevators) and not avail[elevators].any()
+        slow = bool(self._elevators) and not elevator_left
         k_q, k_g, k_gi, q_lim = s.slow_pitch if slow else (s.k_rate[1], s.k_gamma, s.k_gamma_i, s.q_limit)
         # flight-path angle rate from the specific force rotated to the vertical
         a_down = (-st * rec.specific_force[0] + sf * ct * rec.specific_force[1]
@@ -698,10 +682,8 @@ class _FlightPathFTC(Law):
         vdot = float(np.dot(rec.specific_force + cnb_g, a_air))
         e_v = g["speed_cmd"] - m["vcas"]
         vdot_c = s.k_speed * e_v + s.k_speed_i * self.i_speed
-        est[self._engine_out] = pos[self._engine_out]
-        thrust_now = float(est[self.eng].sum()) if self.eng else 0.0
         t_cmd = thrust_now + geo.mass * (vdot_c - vdot) / max(math.cos(rec.alpha), 0.5)
-        n_eng = max(int(avail[self.eng].sum()), 1)
+        n_eng = max(n_eng, 1)
         t_lo, t_hi = n_eng * self.engine_model.idle * self.tmax, n_eng * self.tmax
         if piloted:
             # the lever sets the total thrust; the allocation shares it (and its differential) out
@@ -712,39 +694,38 @@ class _FlightPathFTC(Law):
         qs = qbar * geo.area
         ref = qs * np.array([geo.span, geo.chord, geo.span])
         B, v, base = self._inversion(m, rec, om, nu, pos, est, avail, ref, qs, t_cmd)
-        free = np.flatnonzero(avail)
-        u = pos.copy()
-        res = None
-        if free.size:
-            pref = np.where(self._pref_free[free], est[free], self._pref[free])
-            pref[self._is_eng[free]] = t_cmd / n_eng
-            res = self.alloc.solve(B[:, free], v, lo[free] - base[free], hi[free] - base[free],
-                                   preferred=pref - base[free],
-                                   effort=self._effort[free])
-            u[free] = base[free] + res.u
-            if exciting:
-                u[free] = self._surface_excitation(t, B, free, u[free], lo[free], hi[free])
         # surfaces that are out hold their measured position (no command to chase)
-        cmd = np.where(avail, u, pos)
+        cmd = pos.copy()
+        res = None
+        free, B_free, lower, upper, preferred, effort = self._allocation_problem(
+            avail, est, base, lo, hi, B, self._pref, self._pref_free, self._is_eng, self._effort, t_cmd / n_eng)
+        if free.size:
+            res = self.alloc.solve(B_free, v, lower, upper, preferred=preferred, effort=effort)
+            u = base[free] + res.u
+            if exciting:
+                u = self._surface_excitation(t, B, free, u, lo[free], hi[free])
+            cmd[free] = u
         self.cmd = cmd
         values = cmd.tolist()
         out = {name: values[k] for name, k in self._surface_commands}
+        spool, idle, tmax = self.spool.tolist(), self.engine_model.idle, max(self.tmax, 1.0)
         for j, (name, k) in enumerate(self._engine_commands):
-            target = (values[k] / max(self.tmax, 1.0) - self.engine_model.idle) / (1.0 - self.engine_model.idle)
+            target = (values[k] / tmax - idle) / (1.0 - idle)
             # lead on the spool's lag: the lever goes past the target by what the lag holds back
-            lever = self.spool[j] + s.engine_lead * (target - self.spool[j])
+            lever = spool[j] + s.engine_lead * (target - spool[j])
             out[name] = self.lever[j] = _clip(lever, 0.0, 1.0)
         out["flap_cmd"], out["gear_cmd"] = g["flaps"], g["gear"]
         if self.stab and s.stabilizer_cutout:
             out["stab_cutout2"] = out["stab_cutout3"] = self.cut
         for k in ApproachGuidance.logs:
             out[k] = g[k]
-        sf_ = res.shortfall if res is not None else np.zeros(4)
-        self._short_pitch = float(sf_[1])
+        sf_ = res.shortfall.tolist() if res is not None else [0.0] * 4
+        self._short_pitch = sf_[1]
         out.update(p_cmd=p_c, q_cmd=q_c, r_cmd=r_c, gamma_cmd=gamma_c, thrust_cmd=t_cmd,
-                   shortfall_roll=float(sf_[0]), shortfall_pitch=float(sf_[1]), shortfall_yaw=float(sf_[2]),
-                   shortfall_thrust=float(sf_[3]), effectors_failed=float(failed.sum() + self._engine_out.sum()),
-                   stab_cut=self.cut, beta_cmd=self.beta_c, wind_n=float(rec.wind[0]), wind_e=float(rec.wind[1]), nis=rec.nis)
+                   shortfall_roll=sf_[0], shortfall_pitch=sf_[1], shortfall_yaw=sf_[2], shortfall_thrust=sf_[3],
+                   effectors_failed=float(np.count_nonzero(failed) + np.count_nonzero(self._engine_out)),
+                   stab_cut=self.cut, beta_cmd=self.beta_c, wind_n=float(rec.wind[0]), wind_e=float(rec.wind[1]),
+                   nis=rec.nis)
         out["exciting"] = 1.0 if exciting else 0.0
         out["piloted"] = 1.0 if piloted else 0.0
         envd = self.envelope

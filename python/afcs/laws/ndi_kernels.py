@@ -1,15 +1,21 @@
 """Compiled per-step arithmetic of the fault-tolerant laws (:mod:`afcs.laws.ndi`, :func:`afcs.jit.jit`).
 
-The laws step at 40 Hz over some twenty effectors; the bounds of the
-allocation are a dozen small array operations a step in the interpreter.
-:func:`effector_bounds` computes them in one pass, in the same order of
-evaluation as the NumPy expressions it replaces, so that the results are
-bit for bit the same. Imported on first use (numba is not loaded to list
-the scenarios).
+The laws step at 40 Hz over some twenty effectors; where each effector is,
+what it may do and which are out, and the allocation's problem over those
+left, were some forty small array operations a step in the interpreter,
+about a microsecond each. :func:`effector_step` (the effector monitor, the
+engines' spool models, :func:`effector_bounds`, the engines found out) and
+:func:`allocation_problem` compute them in one pass each, in the same order
+of evaluation as the NumPy expressions they replace, so that the results
+are bit for bit the same. Imported on first use (numba is not loaded to
+list the scenarios).
 """
 
 from __future__ import annotations
 
+import numpy as np
+
+from ..fdd.kernels import monitor_update
 from ..jit import jit, maximum, minimum
 
 
@@ -68,3 +74,181 @@ def effector_bounds(lower, upper, rate, power, pos, is_eng, engine_out, limit_id
             step = rate[i] * p * window
         lo[i] = maximum(lo[i], pos[i] - step)
         hi[i] = minimum(hi[i], pos[i] + step)
+
+
+@jit
+def effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, spool, lever, engine_timer, engine_out,
+                  a_spool, spool_step, tmax, dt, monitor, mon_k, mon_dt, mon_t, const, is_eng, idle, window,
+                  engine_window, pos, power, est, lo, hi, avail, failed):
+    """Where each effector is and what it may do this step: the monitor, the spools, the bounds, the engines out.
+
+    One pass of what the fault-tolerant step did in a dozen array operations, in the same order of
+    evaluation, so that the results are bit for bit theirs.
+
+    Parameters
+    ----------
+    vals : numpy.ndarray
+        The measured positions (one an effector, rad; engines N), then the power shares of `power_k`, the
+        travel limits of `limit_k` (rad) and the lockout signals of `enable_k`, in that order.
+    surf, eng, stab, elev : numpy.ndarray of int
+        Indices of the surfaces, the engines, the stabilisers and the elevators among the effectors.
+    power_k, limit_k, enable_k : numpy.ndarray of int
+        Effectors with a power share, a travel limit, a lockout signal.
+    cmd : numpy.ndarray
+        The commands sent last step, one an effector (rad; engines N).
+    spool, lever : numpy.ndarray
+        In and out: each engine's spool, and its lever (0..1).
+    engine_timer : numpy.ndarray
+        In and out: how long each engine has given a quarter of its maximum less than its spool says, s.
+    engine_out : numpy.ndarray of bool
+        In and out: the engines found out (latched), one an effector.
+    a_spool, spool_step : float
+        The spool's lag as a step's share, and its rate limit over a step (0..1).
+    tmax : float
+        One engine's maximum thrust now, N.
+    dt : float
+        The law's step, s.
+    monitor : tuple
+        The effector monitor's arrays, as :meth:`afcs.fdd.effectors.EffectorMonitor.arrays` gives them.
+    mon_k, mon_dt, mon_t : int, float, float
+        Its history row written last, its step (s) and the time of this step (s).
+    const : numpy.ndarray
+        3 x effectors: travel lower and upper bounds (rad), nominal rates.
+    is_eng : numpy.ndarray of bool
+        Engines among the effectors.
+    idle, window, engine_window : float
+        Flight idle (fraction of the maximum thrust); how far (s) the rates let a surface, an engine move.
+    pos, power, est, lo, hi, avail, failed : numpy.ndarray
+        Out, one an effector: measured positions, power shares, the positions the law's models say
+        (surfaces: the monitor's actuator models; engines: the spool models, or where they are measured
+        once out), the allocation's bounds, the availability and the surfaces the monitor found failed.
+
+    Returns
+    -------
+    mon_k : int
+        The monitor's new history row.
+    stab_failed : bool
+        Whether a stabiliser is among the failed.
+    elevator_left : bool
+        Whether an elevator is available.
+    engines : int
+        The engines available.
+    thrust : float
+        The engines' thrust as `est` has it, N.
+    """
+    n = pos.shape[0]
+    ns = surf.shape[0]
+    for i in range(n):
+        pos[i] = vals[i]
+        power[i] = 1.0
+    o = n
+    for j in range(power_k.shape[0]):
+        power[power_k[j]] = vals[o + j]
+    o += power_k.shape[0]
+    limit_v = vals[o:o + limit_k.shape[0]]
+    o += limit_k.shape[0]
+    enable_v = vals[o:o + enable_k.shape[0]]
+    c_s, p_s, w_s = np.empty(ns), np.empty(ns), np.empty(ns)
+    for j in range(ns):
+        c_s[j], p_s[j], w_s[j] = cmd[surf[j]], pos[surf[j]], power[surf[j]]
+    rate_dt, a, expected, hist, lag_steps, threshold, timer, confirm_eps, failed_s, failed_at = monitor
+    mon_k = monitor_update(c_s, p_s, w_s, rate_dt, a, expected, hist, mon_k, lag_steps, threshold, timer, mon_dt,
+                           confirm_eps, failed_s, failed_at, mon_t)
+    for i in range(n):
+        failed[i] = False
+        est[i] = pos[i]
+    for j in range(ns):
+        failed[surf[j]] = failed_s[j]
+        est[surf[j]] = expected[j]
+    # the spools: lagged towards the levers, rate limited
+    for j in range(eng.shape[0]):
+        step = minimum(maximum(a_spool * (lever[j] - spool[j]), -spool_step), spool_step)
+        spool[j] = spool[j] + step
+        est[eng[j]] = tmax * (idle + (1.0 - idle) * spool[j])
+    effector_bounds(const[0], const[1], const[2], power, est, is_eng, engine_out, limit_k, limit_v, enable_k,
+                    enable_v, idle, tmax, window, engine_window, lo, hi, avail)
+    # an engine that gives a quarter of its maximum thrust less than its spool model for a second is out
+    for j in range(eng.shape[0]):
+        k = eng[j]
+        short = est[k] - pos[k] > 0.25 * tmax
+        engine_timer[j] = engine_timer[j] + dt if short else 0.0
+        if engine_timer[j] >= 1.0:
+            engine_out[k] = True
+        if engine_out[k]:
+            avail[k] = False
+    for i in range(n):
+        avail[i] = avail[i] and not failed[i]
+    stab_failed = False
+    for j in range(stab.shape[0]):
+        stab_failed = stab_failed or failed[stab[j]]
+    elevator_left = False
+    for j in range(elev.shape[0]):
+        elevator_left = elevator_left or avail[elev[j]]
+    # an engine out is where it is measured (NumPy's sum of so few: in order, from 0)
+    engines, thrust = 0, 0.0
+    for j in range(eng.shape[0]):
+        k = eng[j]
+        if engine_out[k]:
+            est[k] = pos[k]
+        if avail[k]:
+            engines += 1
+        thrust += est[k]
+    return mon_k, stab_failed, elevator_left, engines, thrust
+
+
+@jit
+def allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, effort, thrust_share):
+    """The allocation's problem over the available effectors, each about the inversion's `base`.
+
+    Parameters
+    ----------
+    avail : numpy.ndarray of bool
+        The effectors the allocation may move.
+    est, base, lo, hi : numpy.ndarray
+        One an effector: where the law's models put it, the inversion's base (the solution is
+        ``base + u``), the bounds (rad; engines N).
+    B : numpy.ndarray
+        The control effectiveness, virtual controls x effectors.
+    pref : numpy.ndarray
+        Preferred positions; those of `pref_free` prefer where they are (`est`), the engines
+        `thrust_share` each.
+    pref_free, is_eng : numpy.ndarray of bool
+    effort : numpy.ndarray
+        Each effector's weight in the allocation's effort.
+    thrust_share : float
+        The thrust wanted over the engines available, N.
+
+    Returns
+    -------
+    free : numpy.ndarray of int
+        The available effectors' indices.
+    B_free, lower, upper, preferred, effort_free : numpy.ndarray
+        :meth:`afcs.laws.allocation.Allocator.solve`'s arguments over them, about `base`.
+    """
+    n = avail.shape[0]
+    nf = 0
+    for i in range(n):
+        if avail[i]:
+            nf += 1
+    free = np.empty(nf, np.int64)
+    j = 0
+    for i in range(n):
+        if avail[i]:
+            free[j] = i
+            j += 1
+    rows = B.shape[0]
+    B_free = np.empty((rows, nf))
+    lower, upper, preferred, effort_free = np.empty(nf), np.empty(nf), np.empty(nf), np.empty(nf)
+    for j in range(nf):
+        k = free[j]
+        for r in range(rows):
+            B_free[r, j] = B[r, k]
+        b = base[k]
+        lower[j] = lo[k] - b
+        upper[j] = hi[k] - b
+        p = est[k] if pref_free[k] else pref[k]
+        if is_eng[k]:
+            p = thrust_share
+        preferred[j] = p - b
+        effort_free[j] = effort[k]
+    return free, B_free, lower, upper, preferred, effort_free
