@@ -169,3 +169,59 @@ def test_the_allocation_problem_is_the_interpreted_one_bit_for_bit():
         got = allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, effort, share)
         for a, b in zip(ref, got):
             assert a.shape == b.shape and np.ascontiguousarray(a).tobytes() == b.tobytes(), k
+
+
+def _interpreted_effectiveness(theta, surf, eng, qs, n):
+    """The effectiveness as afcs.laws.ndi._FlightPathFTC._effectiveness built it in NumPy before the kernel."""
+    ns = len(surf)
+    B = np.zeros((4, n))
+    B[0:3, surf] = theta[6:6 + ns, 3:6].T
+    B[0:3, eng] = theta[6 + ns:, 3:6].T / qs
+    B[3, eng] = 1.0 / qs
+    return B
+
+
+def _interpreted_adaptive_inversion(theta, projected, J, nu, om, ref, alpha, beta, vt, span, chord, pos, surf, eng,
+                                    reg, avail, qs, t_cmd):
+    """ANDI's inversion as afcs.laws.ndi.AdaptiveNDI._inversion computed it in NumPy before the kernel."""
+    n = len(pos)
+    c_req = (J @ nu + np.cross(om, J @ om)) / ref
+    phi = np.concatenate([(1.0, alpha, beta, om[0] * span / (2 * vt), om[1] * chord / (2 * vt),
+                           om[2] * span / (2 * vt)), pos[surf], pos[eng] / qs])
+    B_id = _interpreted_effectiveness(theta, surf, eng, qs, n)
+    B = _interpreted_effectiveness(projected, surf, eng, qs, n)
+    mask = np.ones(len(phi), bool)
+    mask[reg[avail]] = False
+    c_rest = phi[mask] @ theta[mask, 3:6] + (B_id[0:3, avail] - B[0:3, avail]) @ pos[avail]
+    return B, np.concatenate([c_req - c_rest, [t_cmd / qs]])
+
+
+def test_the_effectiveness_and_andi_s_inversion_are_the_interpreted_ones():
+    """The effectiveness bit for bit; ANDI's inversion (J nu + om x J om, the regression of what is not free,
+    the two models' difference at the free effectors) to rounding: NumPy's products go through BLAS, whose
+    sums run in another order."""
+    from afcs.laws.ndi_kernels import adaptive_inversion, effectiveness
+
+    rng = np.random.default_rng(13)
+    ns, ne = 15, 4
+    n = ns + ne
+    surf, eng = np.arange(ns), np.arange(ns, n)
+    reg = np.concatenate([6 + np.arange(ns), 6 + ns + np.arange(ne)])
+    J = np.array([[2.4e7, 0.0, -1.2e6], [0.0, 4.5e7, 0.0], [-1.2e6, 0.0, 6.7e7]])
+    for k in range(300):
+        theta = rng.normal(size=(6 + n, 6))
+        projected = np.where(rng.uniform(size=theta.shape) < 0.8, theta, 0.0)
+        qs = rng.uniform(1e5, 5e6)
+        B = np.zeros((4, n))
+        effectiveness(theta, surf, eng, qs, B)
+        assert B.tobytes() == _interpreted_effectiveness(theta, surf, eng, qs, n).tobytes()
+        nu, om = rng.normal(size=3) * 0.1, rng.normal(size=3) * 0.1
+        ref = qs * np.array([59.6, 8.3, 59.6])
+        pos = np.concatenate([rng.normal(size=ns) * 0.2, rng.uniform(1e4, 2e5, ne)])
+        avail = rng.uniform(size=n) < (1.0 if k == 0 else 0.7)
+        args = (theta, projected, J, nu, om, ref, rng.normal() * 0.1, rng.normal() * 0.05, rng.uniform(30, 150),
+                59.6, 8.3, pos, surf, eng, reg, avail, qs, rng.uniform(1e5, 8e5))
+        got, ref_ = adaptive_inversion(*args), _interpreted_adaptive_inversion(*args)
+        assert got[0].tobytes() == ref_[0].tobytes()
+        scale = np.abs(ref_[1]).max()
+        assert np.abs(got[1] - ref_[1]).max() <= 1e-14 * scale, k

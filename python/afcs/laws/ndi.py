@@ -69,11 +69,6 @@ def _clip(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
 
 
-def _cross(a, b):
-    """Cross product of two 3-vectors (numpy.cross costs 100 us a call)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]])
-
-
 @dataclass(frozen=True)
 class Effector:
     """A control effector as the fault-tolerant laws see it.
@@ -465,7 +460,10 @@ class _FlightPathFTC(Law):
                                 self._limit_k, self._enable_k, index(self.stab), index(self._elevators))
         self._effector_const = np.vstack([self._lower, self._upper, self._rate])
         # the compiled passes, loaded with the law (not at a run's first step)
-        self._effector_step, self._allocation_problem = _kernels().effector_step, _kernels().allocation_problem
+        k = _kernels()
+        self._effector_step, self._allocation_problem = k.effector_step, k.allocation_problem
+        self._effectiveness_of, self._adaptive_inversion = k.effectiveness, k.adaptive_inversion
+        self._surf_i, self._eng_i = self._effector_index[0], self._effector_index[1]
         self._pref = np.array([e.preferred if e.preferred is not None else 0.0 for e in eff])
         self._pref_free = np.array([e.preferred is None for e in eff])
         self._effort = np.array([e.effort for e in eff])
@@ -486,7 +484,6 @@ class _FlightPathFTC(Law):
         acts[6 + len(self.surf):, 3:6] = True          # the engines' arms: every axis
         self._acts = acts
         self._projection = None
-        self._eff_cache = {}
         self._id_values = None          # (theta, the logged identified parameters), made once per theta
         self._id_logs = {name: id_parameter(name, [self.eff[k].name for k in self.surf]) for name in ID_LOGS}
         self.ident = None
@@ -847,21 +844,10 @@ class _FlightPathFTC(Law):
         return b
 
     def _effectiveness(self, theta, ref, qs):
-        """Virtual controls (Cl, Cm, Cn and the thrust, as coefficients) per unit of each effector."""
-        # the surfaces' columns depend on theta alone, which the identification replaces when it
-        # fits (never writes into): made once per theta, kept with it
-        cache = self._eff_cache
-        hit = cache.get(id(theta))
-        if hit is None or hit[0] is not theta:
-            if len(cache) > 3:
-                cache.clear()
-            ns = len(self.surf)
-            base = np.zeros((4, len(self.eff)))
-            base[0:3, self._surf_a] = theta[6:6 + ns, 3:6].T
-            hit = cache[id(theta)] = (theta, base, theta[6 + ns:, 3:6].T)
-        B = hit[1].copy()
-        B[0:3, self._eng_a] = hit[2] / qs
-        B[3, self._eng_a] = 1.0 / qs          # thrust as a coefficient, so that the four rows weigh alike
+        """Virtual controls (Cl, Cm, Cn and the thrust, as coefficients) per unit of each effector
+        (:func:`afcs.laws.ndi_kernels.effectiveness`)."""
+        B = np.zeros((4, len(self.eff)))
+        self._effectiveness_of(theta, self._surf_i, self._eng_i, qs, B)
         return B
 
     def _projected(self, theta):
@@ -921,24 +907,15 @@ class AdaptiveNDI(_FlightPathFTC):
     inversion = "adaptive"
 
     def _inversion(self, m, rec, om, nu, pos, est, avail, ref, qs, t_cmd):
-        geo, idn = self.geo, self.ident
-        theta = idn.theta
-        J = geo.inertia
-        c_req = (J @ nu + _cross(om, J @ om)) / ref
-        vt = max(rec.vt, 30.0)
-        phi = np.concatenate([(1.0, rec.alpha, rec.beta, om[0] * geo.span / (2 * vt), om[1] * geo.chord / (2 * vt),
-                               om[2] * geo.span / (2 * vt)), pos[self.surf], pos[self.eng] / qs])
-        B_id = self._effectiveness(theta, ref, qs)
-        B = self._effectiveness(self._projected(theta), ref, qs)
-        # what everything but the free effectors gives
-        mask = np.ones(len(phi), bool)
-        mask[self._reg_of_eff[avail]] = False
-        c_rest = phi[mask] @ theta[mask, 3:6]
-        # the identified model predicts the moments at the free effectors' positions; the projected
-        # one only gives the sensitivity about them (else the projection's difference, which the fit
-        # explains the data with, would be a moment the inversion does not know of)
-        c_rest = c_rest + (B_id[0:3, avail] - B[0:3, avail]) @ pos[avail]
-        v = np.concatenate([c_req - c_rest, [t_cmd / qs]])
+        # what the state and the effectors that are not free give by the identified model is taken from
+        # the moments wanted; the identified model predicts the moments at the free effectors' positions,
+        # the projected one only gives the sensitivity about them (else the projection's difference, which
+        # the fit explains the data with, would be a moment the inversion does not know of): one compiled
+        # call (afcs.laws.ndi_kernels.adaptive_inversion)
+        geo, theta = self.geo, self.ident.theta
+        B, v = self._adaptive_inversion(theta, self._projected(theta), geo.inertia, nu, om, ref, rec.alpha, rec.beta,
+                                        max(rec.vt, 30.0), geo.span, geo.chord, pos, self._surf_i, self._eng_i,
+                                        self._reg_of_eff, avail, qs, t_cmd)
         return B, v, np.zeros(len(self.eff))
 
 

@@ -252,3 +252,104 @@ def allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, eff
         preferred[j] = p - b
         effort_free[j] = effort[k]
     return free, B_free, lower, upper, preferred, effort_free
+
+
+@jit
+def effectiveness(theta, surf, eng, qs, B):
+    """The control effectiveness of model `theta` into `B` (4 x effectors, zeros elsewhere): each surface's
+    Cl, Cm, Cn per rad, each engine's per N over ``qbar S`` (`qs`, N), and the thrust as a coefficient
+    (``1 / qs`` per N), so that the four rows weigh alike.
+
+    `theta` is the model's (6 + surfaces + engines) x 6 regression, its outputs' columns 3-5 the moments.
+    """
+    ns = surf.shape[0]
+    for c in range(3):
+        for j in range(ns):
+            B[c, surf[j]] = theta[6 + j, 3 + c]
+        for j in range(eng.shape[0]):
+            B[c, eng[j]] = theta[6 + ns + j, 3 + c] / qs
+    for j in range(eng.shape[0]):
+        B[3, eng[j]] = 1.0 / qs
+
+
+@jit
+def adaptive_inversion(theta, projected, J, nu, om, ref, alpha, beta, vt, span, chord, pos, surf, eng, reg, avail, qs,
+                       t_cmd):
+    """ANDI's allocation problem: the inversion of the identified model (:class:`afcs.laws.ndi.AdaptiveNDI`).
+
+    Parameters
+    ----------
+    theta, projected : numpy.ndarray
+        The identified model, and its projection on what damage can do to the controls (the allocation's
+        sensitivities), each (6 + surfaces + engines) x 6.
+    J : numpy.ndarray
+        Inertia, kg m^2 (3 x 3).
+    nu, om : numpy.ndarray
+        Wanted angular accelerations (rad/s^2) and the body rates (rad/s).
+    ref : numpy.ndarray
+        ``qbar S (b, c, b)``, N m.
+    alpha, beta, vt : float
+        Angles of attack and sideslip (rad), true airspeed (m/s, at least 30).
+    span, chord : float
+        m.
+    pos : numpy.ndarray
+        Each effector's measured position (rad; engines N).
+    surf, eng, reg : numpy.ndarray of int
+        The surfaces and engines among the effectors, and each effector's regressor.
+    avail : numpy.ndarray of bool
+        The effectors the allocation may move.
+    qs : float
+        ``qbar S``, N.
+    t_cmd : float
+        The thrust wanted, N.
+
+    Returns
+    -------
+    B : numpy.ndarray
+        4 x effectors, :func:`effectiveness` of `projected`.
+    v : numpy.ndarray
+        4: the moment coefficients wanted less what the effectors that are not free, the state and the
+        free effectors' difference between the two models give at their positions; the thrust.
+    """
+    n = pos.shape[0]
+    ns = surf.shape[0]
+    # the moment coefficients wanted: J nu + om x J om over the reference
+    jn, jo = np.empty(3), np.empty(3)
+    for i in range(3):
+        jn[i] = J[i, 0] * nu[0] + J[i, 1] * nu[1] + J[i, 2] * nu[2]
+        jo[i] = J[i, 0] * om[0] + J[i, 1] * om[1] + J[i, 2] * om[2]
+    c_req = np.empty(3)
+    c_req[0] = (jn[0] + (om[1] * jo[2] - om[2] * jo[1])) / ref[0]
+    c_req[1] = (jn[1] + (om[2] * jo[0] - om[0] * jo[2])) / ref[1]
+    c_req[2] = (jn[2] + (om[0] * jo[1] - om[1] * jo[0])) / ref[2]
+    # the regressors: the state's, the surfaces' positions, the engines' thrusts as coefficients
+    k = theta.shape[0]
+    phi = np.empty(k)
+    phi[0], phi[1], phi[2] = 1.0, alpha, beta
+    phi[3], phi[4], phi[5] = om[0] * span / (2 * vt), om[1] * chord / (2 * vt), om[2] * span / (2 * vt)
+    for j in range(ns):
+        phi[6 + j] = pos[surf[j]]
+    for j in range(eng.shape[0]):
+        phi[6 + ns + j] = pos[eng[j]] / qs
+    free = np.zeros(k, np.bool_)
+    for i in range(n):
+        if avail[i]:
+            free[reg[i]] = True
+    B_id, B = np.zeros((4, n)), np.zeros((4, n))
+    effectiveness(theta, surf, eng, qs, B_id)
+    effectiveness(projected, surf, eng, qs, B)
+    v = np.empty(4)
+    for c in range(3):
+        rest = 0.0
+        for i in range(k):
+            if not free[i]:
+                rest += phi[i] * theta[i, 3 + c]
+        # the identified model's moments at the free effectors' positions; the projected one gives only
+        # the sensitivity about them
+        d = 0.0
+        for i in range(n):
+            if avail[i]:
+                d += (B_id[c, i] - B[c, i]) * pos[i]
+        v[c] = c_req[c] - (rest + d)
+    v[3] = t_cmd / qs
+    return B, v
