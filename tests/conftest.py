@@ -20,6 +20,32 @@ def hover():
 
 
 @pytest.fixture
+def afcs_cli(capfd):
+    """The ``afcs`` command's entry point run in this process, as ``subprocess.run`` returns it (``returncode``,
+    ``stdout``, ``stderr``): for the tests whose claim is the command's output and exit status, not its
+    process (a subprocess pays a second of imports). The output is taken at the file descriptors, so what
+    JSBSim's C++ prints is in it, and each warning raised is a line of stderr, as it would be printed."""
+    import subprocess
+    import warnings
+
+    from afcs import cli
+
+    def run(*args):
+        capfd.readouterr()
+        with warnings.catch_warnings(record=True) as caught:
+            # a fresh interpreter's filters: what `python -m afcs.cli` would print
+            warnings.simplefilter("default")
+            for quiet in (DeprecationWarning, PendingDeprecationWarning, ImportWarning, ResourceWarning):
+                warnings.simplefilter("ignore", quiet)
+            rc = cli.main(list(args))
+        out, err = capfd.readouterr()
+        err += "".join(f"{w.category.__name__}: {w.message}\n" for w in caught)
+        return subprocess.CompletedProcess(["afcs", *args], rc, out, err)
+
+    return run
+
+
+@pytest.fixture
 def jsbsim_cli():
     exe = shutil.which("jsbsim")
     if exe is None:

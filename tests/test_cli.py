@@ -15,15 +15,6 @@ def afcs(*args, cwd=None):
                           cwd=cwd, timeout=300)
 
 
-def afcs_here(capsys, *args):
-    """The command's entry point in this process, as :func:`afcs` returns it: for the runs and benches whose
-    claim is their output, not the process (a subprocess pays a second of imports)."""
-    capsys.readouterr()
-    rc = main(list(args))
-    out, err = capsys.readouterr()
-    return subprocess.CompletedProcess(["afcs", *args], rc, out, err)
-
-
 def test_list_json(capsys):
     assert main(["list", "--json"]) == 0
     data = json.loads(capsys.readouterr().out)
@@ -37,9 +28,9 @@ def test_list_json(capsys):
     assert ch["failures/rotor[4]/effectiveness"]["max"] == 1.0
 
 
-def test_run_writes_results_and_json(tmp_path, capsys):
+def test_run_writes_results_and_json(tmp_path, afcs_cli):
     out = tmp_path / "r"
-    p = afcs_here(capsys, "run", "qballx4-square", "-p", "loss=0.18", "--out", str(out), "--json", "--no-progress")
+    p = afcs_cli("run", "qballx4-square", "-p", "loss=0.18", "--out", str(out), "--json", "--no-progress")
     assert p.returncode == 0, p.stderr
     data = json.loads(p.stdout)
     assert data["parameters"]["loss"] == 0.18
@@ -92,8 +83,8 @@ def test_bad_input_exits_2_with_one_line(args, text):
     assert len(lines) == 1 and text in lines[0] and "Traceback" not in p.stderr
 
 
-def test_bench_json(capsys):
-    p = afcs_here(capsys, "bench", "--json", "--duration", "2")
+def test_bench_json(afcs_cli):
+    p = afcs_cli("bench", "--json", "--duration", "2")
     assert p.returncode == 0, p.stderr
     data = json.loads(p.stdout)
     assert set(data) >= {"raw_steps_per_s", "closed_loop_steps_per_s", "ratio"}
@@ -111,7 +102,7 @@ def test_bench_json(capsys):
 
 
 
-def test_bench_gym_json(capsys):
+def test_bench_gym_json(afcs_cli):
     """afcs bench --gym: every env in both action modes, its JSBSim steps/s what its env steps/s say, its ratio
     what the two speeds say; gymnasium-jsbsim's env at the B747 env's rates, or its absence reported."""
     import importlib.util
@@ -119,7 +110,7 @@ def test_bench_gym_json(capsys):
     from afcs.bench import GYM_JSBSIM_MISSING
     from afcs.gym import ENVIRONMENTS
 
-    p = afcs_here(capsys, "bench", "--gym", "--json", "--duration", "2", "--repeat", "2")
+    p = afcs_cli("bench", "--gym", "--json", "--duration", "2", "--repeat", "2")
     assert p.returncode == 0, p.stderr
     data = json.loads(p.stdout)
     assert set(data) == {"rows", "repeat", "skipped", "gymnasium_jsbsim", "simulated_s"}
@@ -177,9 +168,9 @@ def test_the_trim_anchor_is_fgtrim_where_it_can_work(capfd):
     assert capfd.readouterr().out == ""
 
 
-def test_bench_b747_json(capsys):
+def test_bench_b747_json(afcs_cli):
     """The B747RECOVER's loop against raw JSBSim: its steps are the scenario's, its ratio what the times say."""
-    p = afcs_here(capsys, "bench", "--b747", "--json", "--repeat", "1")
+    p = afcs_cli("bench", "--b747", "--json", "--repeat", "1")
     assert p.returncode == 0, p.stderr
     r = json.loads(p.stdout)
     assert r["scenario"] == "recover-nominal" and r["steps"] > 120 * 400     # the profile flies 577 s at 120 Hz
@@ -187,9 +178,9 @@ def test_bench_b747_json(capsys):
     assert r["ratio"] == pytest.approx(r["raw_us_per_step"] / r["closed_loop_us_per_step"])
 
 
-def test_bench_scenarios_json(capsys):
+def test_bench_scenarios_json(afcs_cli):
     """The real-time factor is the simulated seconds of every case over the runs' wall time."""
-    p = afcs_here(capsys, "bench", "--scenarios", "qballx4-square", "--json", "--duration", "1", "--no-figures")
+    p = afcs_cli("bench", "--scenarios", "qballx4-square", "--json", "--duration", "1", "--no-figures")
     assert p.returncode == 0, p.stderr
     (row,) = json.loads(p.stdout)["scenarios"]
     assert row["scenario"] == "qballx4-square" and row["cases"] == 1 and row["figures_s"] is None
@@ -197,8 +188,8 @@ def test_bench_scenarios_json(capsys):
     assert row["real_time_factor"] == pytest.approx(row["simulated_s"] / row["wall_s"])
 
 
-def test_bench_nav_json(capsys):
-    p = afcs_here(capsys, "bench", "--nav", "--json", "--duration", "5")
+def test_bench_nav_json(afcs_cli):
+    p = afcs_cli("bench", "--nav", "--json", "--duration", "5")
     assert p.returncode == 0, p.stderr
     rows = json.loads(p.stdout)["rows"]
     assert [r["imu_hz"] for r in rows] == [100.0, 200.0, 400.0]

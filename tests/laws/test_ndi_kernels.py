@@ -77,24 +77,25 @@ def _interpreted_effector_step(mon, vals, n, surf, eng, power_k, limit_k, enable
     avail &= ~failed
     stab_failed, elevator_left = bool(failed[stab].any()), bool(avail[elev].any())
     est[engine_out] = pos[engine_out]
-    return (pos, power, est, lo, hi, avail, failed), (stab_failed, elevator_left, int(avail[eng].sum()),
-                                                       float(est[eng].sum()))
+    return (pos, power, est, lo, hi, avail, failed), (stab_failed, elevator_left, int(avail[eng].sum()))
 
 
 def test_the_effector_pass_is_the_interpreted_one_bit_for_bit():
     """effector_step (the monitor, the spools, the bounds, the engines out in one pass) against the NumPy
     expressions it replaced, on two monitors stepped alike: surfaces that stop following their commands
     (found failed, a stabiliser among them), engines that fall short of their spools (found out), power
-    shares and lockouts that come and go, NaN positions."""
+    shares and lockouts that come and go, NaN positions; the effectors in a shuffled order (a surface's
+    or an engine's index is not its place among its kind)."""
     from afcs.fdd.effectors import EffectorMonitor, MonitorSettings
     from afcs.laws.ndi_kernels import effector_step
 
     rng = np.random.default_rng(11)
     n, ns = 19, 15
-    surf, eng = np.arange(ns), np.arange(ns, n)
-    stab, elev = np.array([14]), np.array([4, 5, 6, 7])
+    order = rng.permutation(n)
+    surf, eng = order[:ns], order[ns:]
+    stab, elev = surf[[14]], surf[[4, 5, 6, 7]]
     is_eng = np.zeros(n, bool)
-    is_eng[ns:] = True
+    is_eng[eng] = True
     const = np.vstack([-rng.uniform(0.1, 0.5, n), rng.uniform(0.1, 0.5, n), rng.uniform(0.01, 1.2, n)])
     power_k, limit_k, enable_k = np.array([0, 1, 4, 5, 8, 14]), np.array([9, 10]), np.array([0, 3])
     dt, tmax, idle = 0.025, 2.0e5, 0.05
@@ -110,14 +111,15 @@ def test_the_effector_pass_is_the_interpreted_one_bit_for_bit():
     thrust = np.full(4, 1.0e5)
     found = {"failed": 0, "out": 0, "stab": 0}
     for k in range(2000):
-        cmd = np.concatenate([rng.normal(size=ns) * 0.1, rng.uniform(1e4, 2e5, 4)])
+        cmd = np.empty(n)
+        cmd[surf], cmd[eng] = rng.normal(size=ns) * 0.1, rng.uniform(1e4, 2e5, 4)
         lever = rng.uniform(0.0, 1.0, 4)
         pos = cmd.copy()
-        pos[:ns] = np.where(np.arange(ns) % 5 == k // 400, stuck, cmd[:ns] + rng.normal(size=ns) * 1e-3)
+        pos[surf] = np.where(np.arange(ns) % 5 == k // 400, stuck, cmd[surf] + rng.normal(size=ns) * 1e-3)
         thrust = np.where(np.arange(4) == 2, 0.0, thrust + rng.normal(size=4) * 1e3) if k > 600 else thrust
-        pos[ns:] = thrust
+        pos[eng] = thrust
         if k % 97 == 0:
-            pos[3] = np.nan
+            pos[surf[3]] = np.nan
         vals = np.concatenate([pos, np.where(rng.uniform(size=6) < 0.05, 0.0, 1.0), rng.uniform(0.05, 0.6, 2),
                                rng.choice([0.0, 1.0], 2)])
         spool, timer, out = state[0]
@@ -168,7 +170,9 @@ def test_the_allocation_problem_is_the_interpreted_one_bit_for_bit():
         ref = (free, B[:, free], lo[free] - base[free], hi[free] - base[free], p - base[free], effort[free])
         got = allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, effort, share)
         for a, b in zip(ref, got):
-            assert a.shape == b.shape and np.ascontiguousarray(a).tobytes() == b.tobytes(), k
+            # the same layout too (the "rpi" allocation's BLAS products sum by it)
+            assert a.shape == b.shape and a.flags.f_contiguous == b.flags.f_contiguous, k
+            assert a.flags.c_contiguous == b.flags.c_contiguous and a.tobytes("A") == b.tobytes("A"), k
 
 
 def _interpreted_effectiveness(theta, surf, eng, qs, n):
@@ -205,12 +209,15 @@ def test_the_effectiveness_and_andi_s_inversion_are_the_interpreted_ones():
     rng = np.random.default_rng(13)
     ns, ne = 15, 4
     n = ns + ne
-    surf, eng = np.arange(ns), np.arange(ns, n)
-    reg = np.concatenate([6 + np.arange(ns), 6 + ns + np.arange(ne)])
+    order = rng.permutation(n)                 # shuffled: an effector's index is not its regressor's place
+    surf, eng = order[:ns], order[ns:]
+    reg = np.empty(n, np.int64)
+    reg[surf], reg[eng] = 6 + np.arange(ns), 6 + ns + np.arange(ne)
     J = np.array([[2.4e7, 0.0, -1.2e6], [0.0, 4.5e7, 0.0], [-1.2e6, 0.0, 6.7e7]])
     for k in range(300):
         theta = rng.normal(size=(6 + n, 6))
         projected = np.where(rng.uniform(size=theta.shape) < 0.8, theta, 0.0)
+        projected.flags.writeable = False      # as the law's projection is
         qs = rng.uniform(1e5, 5e6)
         B = np.zeros((4, n))
         effectiveness(theta, surf, eng, qs, B)

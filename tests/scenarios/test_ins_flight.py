@@ -4,7 +4,6 @@ import math
 
 import pytest
 
-from afcs.cli import main
 from afcs.nav.errors import STATES
 from afcs.scenarios import get_scenario
 
@@ -34,14 +33,13 @@ def test_ins_flight_meets_its_criteria_and_the_turn_reveals_the_heading_error():
     assert all(math.isfinite(v) for v in z) and max(abs(v) for v in z) < 5.0
 
 
-def test_bad_navigation_parameters_are_exit_2_and_one_line(capsys):
+def test_bad_navigation_parameters_are_exit_2_and_one_line(afcs_cli):
     # the command's entry point in this process (tests/test_cli.py runs `python -m afcs.cli` itself)
     for args, message in ((["-p", "imu=automotive"], "unknown IMU grade 'automotive'"),
                           (["-p", "gnss=galileo"], "unknown GNSS receiver 'galileo'"),
                           (["-p", "gnss_hz=3"], "not a divisor"),
                           (["-p", "imu_hz=50"], "not a divisor of the simulation's 120 Hz"),
                           (["-p", "outage_start=280", "-p", "duration=300"], "outside the run")):
-        rc = main(["run", "ins-flight", "--no-progress", *args])
-        err = capsys.readouterr().err
-        lines = [ln for ln in err.splitlines() if ln.strip()]
-        assert rc == 2 and len(lines) == 1 and message in lines[0], (args, err)
+        p = afcs_cli("run", "ins-flight", "--no-progress", *args)
+        lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
+        assert p.returncode == 2 and len(lines) == 1 and message in lines[0], (args, p.stderr)

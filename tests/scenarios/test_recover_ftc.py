@@ -7,7 +7,6 @@ import math
 
 import pytest
 
-from afcs.cli import main
 from afcs.model import load
 from afcs.scenarios import get_scenario
 from afcs.scenarios.recover import FAILURES, loading
@@ -132,13 +131,12 @@ def test_without_a_fin_the_lateral_motion_is_unstable_but_stabilisable_within_th
     (["-p", "pilot_delay_s=0.5", "-p", "pilot_seed=2"], "pilot_delay_s, pilot_seed: options of the pilot model"),
     (["-p", "pilot=model", "-p", "pilot_delay_s=3"], "pilot_delay_s"),
 ])
-def test_bad_input_is_exit_2_and_one_line(args, message, capsys):
+def test_bad_input_is_exit_2_and_one_line(args, message, afcs_cli):
     # the command's own entry point in this process (tests/test_cli.py runs `python -m afcs.cli` itself):
     # each subprocess paid a second of imports for a refusal
-    assert main(["run", "recover-nominal", "--no-progress", "-p", "duration=60", *args]) == 2
-    err = capsys.readouterr().err
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1 and message in lines[0], err
+    p = afcs_cli("run", "recover-nominal", "--no-progress", "-p", "duration=60", *args)
+    lines = [ln for ln in p.stderr.splitlines() if ln.strip()]
+    assert p.returncode == 2 and len(lines) == 1 and message in lines[0], p.stderr
 
 
 def test_the_envelope_protection_holds_the_turn_inside_the_identified_envelope():

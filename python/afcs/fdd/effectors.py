@@ -133,7 +133,8 @@ class EffectorMonitor:
 
         For a compiled caller that runs the monitor inside its own step
         (:func:`afcs.laws.ndi_kernels.effector_step`), between :meth:`begin_step` and :meth:`end_step`.
-        Each :meth:`reset` makes them anew.
+        Each :meth:`reset` makes the state's anew (``expected``, ``hist``, ``timer``, ``failed``,
+        ``failed_at``): take them after it.
         """
         return (self._rate_dt, self._a, self.expected, self._hist, self._lag_steps, self.threshold, self.timer,
                 self._confirm_eps, self.failed, self.failed_at)

@@ -436,7 +436,7 @@ class _FlightPathFTC(Law):
                 for k in self.surf]
         self.monitor = EffectorMonitor(np.array([self.eff[k].lag for k in self.surf]),
                                        np.array([self.eff[k].rate for k in self.surf]), self.dt, mons)
-        # per-effector constants as arrays, for the vectorised bounds
+        # per-effector constants as arrays, for the compiled effector pass
         eff = self.eff
         self._is_eng = np.array([e.kind == "engine" for e in eff])
         self._lower = np.array([e.lower for e in eff])
@@ -557,7 +557,7 @@ class _FlightPathFTC(Law):
         pos, power, est, lo, hi = (np.empty(len(self.eff)) for _ in range(5))
         avail, failed = np.empty(len(self.eff), bool), np.empty(len(self.eff), bool)
         mon_k, mon_dt, mon_t = mon.begin_step()
-        mon_k, stab_failed, elevator_left, n_eng, thrust_now = self._effector_step(
+        mon_k, stab_failed, elevator_left, n_eng = self._effector_step(
             np.array(self._effector_reads(m), dtype=float), *self._effector_index, self.cmd, self.spool, self.lever,
             self._engine_timer, self._engine_out, self._a_spool, em.rate * dt, self.tmax, dt, mon.arrays(), mon_k,
             mon_dt, mon_t, self._effector_const, self._is_eng, em.idle, s.window, s.engine_window, pos, power, est,
@@ -679,6 +679,7 @@ class _FlightPathFTC(Law):
         vdot = float(np.dot(rec.specific_force + cnb_g, a_air))
         e_v = g["speed_cmd"] - m["vcas"]
         vdot_c = s.k_speed * e_v + s.k_speed_i * self.i_speed
+        thrust_now = float(est[self._eng_a].sum()) if self.eng else 0.0       # NumPy's sum (pairwise from 8)
         t_cmd = thrust_now + geo.mass * (vdot_c - vdot) / max(math.cos(rec.alpha), 0.5)
         n_eng = max(n_eng, 1)
         t_lo, t_hi = n_eng * self.engine_model.idle * self.tmax, n_eng * self.tmax

@@ -4,11 +4,13 @@ The laws step at 40 Hz over some twenty effectors; where each effector is,
 what it may do and which are out, and the allocation's problem over those
 left, were some forty small array operations a step in the interpreter,
 about a microsecond each. :func:`effector_step` (the effector monitor, the
-engines' spool models, :func:`effector_bounds`, the engines found out) and
-:func:`allocation_problem` compute them in one pass each, in the same order
-of evaluation as the NumPy expressions they replace, so that the results
-are bit for bit the same. Imported on first use (numba is not loaded to
-list the scenarios).
+engines' spool models, :func:`effector_bounds`, the engines found out),
+:func:`allocation_problem` and :func:`effectiveness` compute them in one
+pass each, in the same order of evaluation as the NumPy expressions they
+replace, so that the results are bit for bit the same.
+:func:`adaptive_inversion` (ANDI's inversion) replaces NumPy's BLAS
+products by loops: its results equal theirs to rounding. Imported on first
+use (numba is not loaded to list the scenarios).
 """
 
 from __future__ import annotations
@@ -96,8 +98,10 @@ def effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, 
         Effectors with a power share, a travel limit, a lockout signal.
     cmd : numpy.ndarray
         The commands sent last step, one an effector (rad; engines N).
-    spool, lever : numpy.ndarray
-        In and out: each engine's spool, and its lever (0..1).
+    spool : numpy.ndarray
+        In and out: each engine's spool (0..1).
+    lever : numpy.ndarray
+        Each engine's lever (0..1).
     engine_timer : numpy.ndarray
         In and out: how long each engine has given a quarter of its maximum less than its spool says, s.
     engine_out : numpy.ndarray of bool
@@ -133,8 +137,6 @@ def effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, 
         Whether an elevator is available.
     engines : int
         The engines available.
-    thrust : float
-        The engines' thrust as `est` has it, N.
     """
     n = pos.shape[0]
     ns = surf.shape[0]
@@ -184,16 +186,15 @@ def effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, 
     elevator_left = False
     for j in range(elev.shape[0]):
         elevator_left = elevator_left or avail[elev[j]]
-    # an engine out is where it is measured (NumPy's sum of so few: in order, from 0)
-    engines, thrust = 0, 0.0
+    # an engine out is where it is measured
+    engines = 0
     for j in range(eng.shape[0]):
         k = eng[j]
         if engine_out[k]:
             est[k] = pos[k]
         if avail[k]:
             engines += 1
-        thrust += est[k]
-    return mon_k, stab_failed, elevator_left, engines, thrust
+    return mon_k, stab_failed, elevator_left, engines
 
 
 @jit
@@ -223,7 +224,8 @@ def allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, eff
     free : numpy.ndarray of int
         The available effectors' indices.
     B_free, lower, upper, preferred, effort_free : numpy.ndarray
-        :meth:`afcs.laws.allocation.Allocator.solve`'s arguments over them, about `base`.
+        :meth:`afcs.laws.allocation.Allocator.solve`'s arguments over them, about `base` (`B_free`
+        column-major, as NumPy's ``B[:, free]``).
     """
     n = avail.shape[0]
     nf = 0
@@ -237,12 +239,13 @@ def allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, eff
             free[j] = i
             j += 1
     rows = B.shape[0]
-    B_free = np.empty((rows, nf))
+    # column-major, as NumPy's B[:, free] is: the "rpi" allocation's BLAS products sum by the layout
+    B_t = np.empty((nf, rows))
     lower, upper, preferred, effort_free = np.empty(nf), np.empty(nf), np.empty(nf), np.empty(nf)
     for j in range(nf):
         k = free[j]
         for r in range(rows):
-            B_free[r, j] = B[r, k]
+            B_t[j, r] = B[r, k]
         b = base[k]
         lower[j] = lo[k] - b
         upper[j] = hi[k] - b
@@ -251,7 +254,7 @@ def allocation_problem(avail, est, base, lo, hi, B, pref, pref_free, is_eng, eff
             p = thrust_share
         preferred[j] = p - b
         effort_free[j] = effort[k]
-    return free, B_free, lower, upper, preferred, effort_free
+    return free, B_t.T, lower, upper, preferred, effort_free
 
 
 @jit
