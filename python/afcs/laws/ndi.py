@@ -439,9 +439,9 @@ class _FlightPathFTC(Law):
         # per-effector constants as arrays, for the compiled effector pass
         eff = self.eff
         self._is_eng = np.array([e.kind == "engine" for e in eff])
-        self._lower = np.array([e.lower for e in eff])
-        self._upper = np.array([e.upper for e in eff])
-        self._rate = np.array([e.rate for e in eff])
+        # travel bounds (rad; engines: replaced by idle to maximum thrust) and nominal rates, one row each
+        self._effector_const = np.array([[e.lower for e in eff], [e.upper for e in eff], [e.rate for e in eff]])
+        self._lower, self._upper = self._effector_const[0], self._effector_const[1]
         self._pos_names = [e.position for e in eff]
         self._power_idx = [(k, e.power) for k, e in enumerate(eff) if e.power]
         self._limit_idx = [(k, e.limit) for k, e in enumerate(eff) if e.limit]
@@ -456,18 +456,16 @@ class _FlightPathFTC(Law):
         # offsets and leaves the second)
         self._effector_reads = operator.itemgetter(*(reads if len(reads) > 1 else reads * 2))
         index = lambda ks: np.array(ks, dtype=np.int64)          # noqa: E731
-        self._effector_index = (index(self.surf), index(self.eng), index([k for k, _ in self._power_idx]),
+        self._surf_a, self._eng_a = index(self.surf), index(self.eng)
+        self._effector_index = (self._surf_a, self._eng_a, index([k for k, _ in self._power_idx]),
                                 self._limit_k, self._enable_k, index(self.stab), index(self._elevators))
-        self._effector_const = np.vstack([self._lower, self._upper, self._rate])
         # the compiled passes, loaded with the law (not at a run's first step)
         k = _kernels()
         self._effector_step, self._allocation_problem = k.effector_step, k.allocation_problem
         self._effectiveness_of, self._adaptive_inversion = k.effectiveness, k.adaptive_inversion
-        self._surf_i, self._eng_i = self._effector_index[0], self._effector_index[1]
         self._pref = np.array([e.preferred if e.preferred is not None else 0.0 for e in eff])
         self._pref_free = np.array([e.preferred is None for e in eff])
         self._effort = np.array([e.effort for e in eff])
-        self._surf_a, self._eng_a = np.array(self.surf, dtype=int), np.array(self.eng, dtype=int)
         self._rudders = [k for k in self.surf if eff[k].name.startswith("rudder")]
         # the commands in the outputs: each surface's position, each engine's lever (in self.eng's order)
         self._surface_commands = [(e.command, k) for k, e in enumerate(eff) if e.kind != "engine"]
@@ -844,11 +842,11 @@ class _FlightPathFTC(Law):
         self.beta_c = b
         return b
 
-    def _effectiveness(self, theta, ref, qs):
+    def _effectiveness(self, theta, qs):
         """Virtual controls (Cl, Cm, Cn and the thrust, as coefficients) per unit of each effector
         (:func:`afcs.laws.ndi_kernels.effectiveness`)."""
         B = np.zeros((4, len(self.eff)))
-        self._effectiveness_of(theta, self._surf_i, self._eng_i, qs, B)
+        self._effectiveness_of(theta, self._surf_a, self._eng_a, qs, B)
         return B
 
     def _projected(self, theta):
@@ -915,7 +913,7 @@ class AdaptiveNDI(_FlightPathFTC):
         # call (afcs.laws.ndi_kernels.adaptive_inversion)
         geo, theta = self.geo, self.ident.theta
         B, v = self._adaptive_inversion(theta, self._projected(theta), geo.inertia, nu, om, ref, rec.alpha, rec.beta,
-                                        max(rec.vt, 30.0), geo.span, geo.chord, pos, self._surf_i, self._eng_i,
+                                        max(rec.vt, 30.0), geo.span, geo.chord, pos, self._surf_a, self._eng_a,
                                         self._reg_of_eff, avail, qs, t_cmd)
         return B, v, np.zeros(len(self.eff))
 
@@ -939,7 +937,7 @@ class IncrementalNDI(_FlightPathFTC):
         dc = (J @ (nu - omdot_f)) / ref
         # with the online identification on, the identified effectiveness (projected on what damage
         # can do, as ANDI's); otherwise the a-priori one
-        B = self._effectiveness(self.prior if self.ident is None else self._projected(self.ident.theta), ref, qs)
+        B = self._effectiveness(self.prior if self.ident is None else self._projected(self.ident.theta), qs)
         thrust_f = float(pos_f[self.eng].sum()) if self.eng else 0.0
         v = np.concatenate([dc, [(t_cmd - thrust_f) / qs]])
         return B, v, pos_f

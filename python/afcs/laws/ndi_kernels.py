@@ -169,7 +169,11 @@ def effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, 
         est[eng[j]] = tmax * (idle + (1.0 - idle) * spool[j])
     effector_bounds(const[0], const[1], const[2], power, est, is_eng, engine_out, limit_k, limit_v, enable_k,
                     enable_v, idle, tmax, window, engine_window, lo, hi, avail)
-    # an engine that gives a quarter of its maximum thrust less than its spool model for a second is out
+    for i in range(n):
+        avail[i] = avail[i] and not failed[i]
+    # an engine that gives a quarter of its maximum thrust less than its spool model for a second is out,
+    # and is then where it is measured (the monitor fails surfaces only: an engine's availability is final)
+    engines = 0
     for j in range(eng.shape[0]):
         k = eng[j]
         short = est[k] - pos[k] > 0.25 * tmax
@@ -178,22 +182,15 @@ def effector_step(vals, surf, eng, power_k, limit_k, enable_k, stab, elev, cmd, 
             engine_out[k] = True
         if engine_out[k]:
             avail[k] = False
-    for i in range(n):
-        avail[i] = avail[i] and not failed[i]
+            est[k] = pos[k]
+        if avail[k]:
+            engines += 1
     stab_failed = False
     for j in range(stab.shape[0]):
         stab_failed = stab_failed or failed[stab[j]]
     elevator_left = False
     for j in range(elev.shape[0]):
         elevator_left = elevator_left or avail[elev[j]]
-    # an engine out is where it is measured
-    engines = 0
-    for j in range(eng.shape[0]):
-        k = eng[j]
-        if engine_out[k]:
-            est[k] = pos[k]
-        if avail[k]:
-            engines += 1
     return mon_k, stab_failed, elevator_left, engines
 
 
