@@ -133,10 +133,13 @@ def test_fault_injection_a_killed_worker_or_client_costs_no_result(tmp_path):
                 while time.time() < deadline and not killed:
                     busy = [w for w, tasks in watcher.processing().items() if tasks]
                     if busy:
-                        time.sleep(0.5)                         # well inside its run
                         pid = watcher.run(os.getpid, workers=[busy[0]])[busy[0]]
-                        os.kill(pid, signal.SIGKILL)
-                        killed.append(pid)
+                        time.sleep(0.3)                         # inside its run
+                        # still running it (on a loaded machine a run may end meanwhile: then wait for the
+                        # next, or no run is lost and nothing is resubmitted)
+                        if watcher.processing().get(busy[0]):
+                            os.kill(pid, signal.SIGKILL)
+                            killed.append(pid)
                     time.sleep(0.05)
 
             killer = threading.Thread(target=kill_a_busy_worker)
