@@ -26,7 +26,12 @@ class BenchResult:
     speed over the closed-loop run's (1: the stream costs nothing).
     ``no_law_steps_per_s`` is the Simulation with no law (the recorder and
     the conditions alone) and ``no_law_ratio`` its speed over raw JSBSim:
-    the ceiling of the loop for a law that costs nothing.
+    the ceiling of the loop for a law that costs nothing. ``loop`` says how
+    the closed loop ran: ``"compiled"`` (JSBSim and the law in compiled
+    segments between samples, :mod:`afcs.sim.native`) or why the interpreter
+    ran it; ``interpreted_ratio`` is the same closed loop in the interpreter
+    (``Simulation.native_loop = False``) over raw JSBSim. The streamed run
+    has two laws (the stream is one) and runs in the interpreter.
     """
 
     raw_steps_per_s: float
@@ -37,6 +42,9 @@ class BenchResult:
     stream_ratio: float = float("nan")
     no_law_steps_per_s: float = float("nan")
     no_law_ratio: float = float("nan")
+    loop: str = ""
+    interpreted_steps_per_s: float = float("nan")
+    interpreted_ratio: float = float("nan")
 
     def to_dict(self):
         """JSON-ready dict."""
@@ -59,7 +67,7 @@ def bench(duration=30.0, repeat=5):
     from .stream import FlightGearStream
 
     steps = int(round(duration * 400.0))
-    raw, closed, streamed, no_law = 0.0, 0.0, 0.0, 0.0
+    raw, closed, streamed, no_law, interpreted = 0.0, 0.0, 0.0, 0.0, 0.0
     probe = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
     probe.bind(("127.0.0.1", 0))
     dead_port = probe.getsockname()[1]
@@ -78,12 +86,20 @@ def bench(duration=30.0, repeat=5):
         sim.run(duration)
         no_law = max(no_law, steps / (time.process_time() - t0))
 
-        sim, geo = hover_simulation()
         ref = Waypoints([0.0, duration], [(0.0, 0.0, -1.0), (1.0, 1.0, -1.0)])
-        sim.add_law(CascadedPID(geo, ref))
-        t0 = time.process_time()
-        sim.run(duration)
-        closed = max(closed, steps / (time.process_time() - t0))
+        for compiled in (True, False):
+            sim, geo = hover_simulation()
+            sim.native_loop = compiled
+            sim.add_law(CascadedPID(geo, ref))
+            run = sim.start()
+            t0 = time.process_time()
+            run.advance(steps, final=True)
+            run.finish()
+            speed = steps / (time.process_time() - t0)
+            if compiled:
+                closed, loop = max(closed, speed), run.loop_reason or "compiled"
+            else:
+                interpreted = max(interpreted, speed)
 
         sim, geo = hover_simulation()
         sim.add_law(CascadedPID(geo, ref))
@@ -92,7 +108,8 @@ def bench(duration=30.0, repeat=5):
         sim.run(duration)
         streamed = max(streamed, steps / (time.process_time() - t0))
         stream.close()
-    return BenchResult(raw, closed, closed / raw, steps, streamed, streamed / closed, no_law, no_law / raw)
+    return BenchResult(raw, closed, closed / raw, steps, streamed, streamed / closed, no_law, no_law / raw, loop,
+                       interpreted, interpreted / raw)
 
 
 @dataclass(frozen=True)

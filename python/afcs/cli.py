@@ -876,7 +876,8 @@ def cmd_bench(args):
     else:
         print(f"raw JSBSim            {res.raw_steps_per_s:10.0f} steps/s")
         print(f"closed loop (Simulation + baseline PID at 200 Hz)  {res.closed_loop_steps_per_s:10.0f} steps/s")
-        print(f"ratio                 {res.ratio:10.2f}")
+        print(f"ratio                 {res.ratio:10.2f}  (loop: {res.loop})")
+        print(f"in the interpreter    {res.interpreted_steps_per_s:10.0f} steps/s, ratio {res.interpreted_ratio:.2f}")
         print(f"Simulation with no law (recorder, conditions)  {res.no_law_steps_per_s:10.0f} steps/s, ratio "
               f"{res.no_law_ratio:.2f}: the loop's ceiling")
         print(f"closed loop streaming to FlightGear at 60 Hz (nobody listening)  {res.streamed_steps_per_s:10.0f} "

@@ -51,6 +51,23 @@ class Law:
     def reset(self, t0, measurements):
         """Prepare for a run starting at `t0` (s) from `measurements` (SI)."""
 
+    def native_step(self):
+        """The law's step as a compiled segment of the closed loop, or None (the default: none).
+
+        A law with a step on sequences (:func:`vector_step_of`) may return ``(segment, state)``:
+        `segment` a numba function ``segment(ip, fp, meas, out, row, k0, k1, flags, *state)`` that
+        takes the law's step and the sample at step `k0`, then steps JSBSim to `k1` and the law at
+        its period among them, as :mod:`afcs.sim.native` describes segments and
+        :func:`afcs.laws.kernels.cascaded_pid_segment` does with that module's helpers (the law
+        never sees JSBSim: those helpers read and write its signals); `state` the arrays it updates
+        in place, the same objects its ``step_vector`` uses, so that either path may take the next
+        step. Asked again at every sample (a law whose reference becomes one it cannot compile
+        returns None then). The Simulation uses it only while it would call the ``step_vector`` of
+        the class that defines it, neither replaced on the instance, without sensors
+        (docs/performance.md).
+        """
+        return None
+
     def step(self, t, measurements):
         """Return a dict with a value for every name in :attr:`commands`.
 

@@ -469,7 +469,8 @@ class CoupledSimulation:
         out = []
         for label, sim in (("helicopter", self.heli), ("load", self.load)):
             conds = [(c, [sim._bind(n) for n in c.signals]) for c in sim._conditions]
-            out.append((label, sim._watch(sim._conditions)[0], conds))
+            out.append((label, [(b.get, b.scale, b.offset, lo, hi) for b, lo, hi in sim._watch(sim._conditions)[0]],
+                        conds))
         return out
 
     @staticmethod

@@ -229,6 +229,61 @@ def _compiled_advance(run, watch):
     return ns["advance"]
 
 
+class _Segments:
+    """A run's compiled segments (:mod:`afcs.sim.native`): the arrays, and the law's segment now."""
+
+    def __init__(self, io, law, no_law):
+        self.io, self.law, self._no_law = io, law, no_law
+
+    def spec(self):
+        """``(segment, state)`` for the instant the run is at, or None to take it in the interpreter."""
+        if self.law is None:
+            return self._no_law
+        return self.law.native_step()
+
+
+def _owner(cls, attr):
+    return next((c for c in cls.__mro__ if attr in c.__dict__), None)
+
+
+def _native_segments(sim, t0, watch, rec, conds):
+    """``(segments, None)`` when the run's loop can be compiled (:mod:`afcs.sim.native`), else
+    ``(None, why not)``: no law or one law whose class gives a :meth:`~afcs.laws.base.Law.native_step`
+    beside the ``step_vector`` the loop would call, without sensors or brief measurements."""
+    if not sim.native_loop:
+        return None, "Simulation.native_loop is off"
+    if len(sim._laws) > 1:
+        return None, "more than one law"
+    law = div = None
+    meas = cmds = ()
+    if sim._laws:
+        law, div, meas, cmds, sensors = sim._laws[0]
+        cls = type(law)
+        if sensors is not None:
+            return None, "the law measures through sensors"
+        if not _vector_step(law) or "native_step" in vars(law) or "step_vector" in vars(law) or (
+                _owner(cls, "native_step") is not _owner(cls, "step_vector")):
+            # (the base class's native_step, which gives none, is not a step_vector's class's)
+            return None, f"{cls.__name__} gives no compiled segment of the step the loop would call"
+        if getattr(law, "brief_measures", 0):
+            return None, f"{cls.__name__} takes brief measurements"
+    from . import native
+
+    why = native.unavailable()
+    if why:
+        return None, why
+    n_out, n_log = (len(law.commands) + len(law.logs), len(law.logs)) if law is not None else (0, 0)
+    tests, _, _ = _envelopes(conds, lambda c: c.sample_envelope())
+    try:
+        io = native.Io(sim.fdm, t0, sim.dt, div or 1, [(b.node, b.scale, b.offset) for b in meas],
+                       [(b.node, b.scale, b.offset) for b in cmds],
+                       [(b.node, b.scale, b.offset, lo, hi) for b, lo, hi in watch], rec["nodes"], n_out, n_log,
+                       [(rec["index"][n], lo, hi) for n, (lo, hi) in tests.items()])
+    except RuntimeError as exc:
+        return None, str(exc)
+    return _Segments(io, law, (native.no_law_segment, ())), None
+
+
 class Simulation:
     """Run one vehicle model in JSBSim with control laws, events and termination.
 
@@ -254,6 +309,11 @@ class Simulation:
     #: first run: how a stream (afcs.stream.streaming) joins runs it did not
     #: build, e.g. a scenario's.
     observers = []
+
+    #: Whether a run may step JSBSim and its law in compiled segments between samples
+    #: (:mod:`afcs.sim.native`; the same results bit for bit). Off for one simulation with
+    #: ``sim.native_loop = False``, for a process with ``AFCS_NATIVE_LOOP=0``.
+    native_loop = True
 
 
     def __init__(self, vehicle, dt=1.0 / 400.0, root=None):
@@ -723,26 +783,24 @@ class Simulation:
         return SimResult(df, reason, t, applied, self.vehicle.name, self.dt)
 
     def _watch(self, conds):
-        """The signals watched at every step: (getter, scale, offset, low, high), one per signal
-        (the intersection of the conditions' envelopes), and the conditions they belong to."""
+        """The signals watched at every step: (bound signal, low, high), one per signal (the
+        intersection of the conditions' envelopes), and the conditions they belong to."""
         bounds, watched, _ = _envelopes(conds, lambda c: c.envelope())
-        watch = []
-        for name, (lo, hi) in bounds.items():
-            b = self._bind(name)
-            watch.append((b.get, b.scale, b.offset, lo, hi))
-        return watch, watched
+        return [(self._bind(name), lo, hi) for name, (lo, hi) in bounds.items()], watched
 
     def _recorder_columns(self):
         names = ["t"]
-        getters = []
+        getters, nodes = [], []
         for sname in self.vehicle.all_signals:
             b = self._bind(sname)
             names.append(sname)
             getters.append((b.get, b.scale, b.offset))
+            nodes.append((b.node, b.scale, b.offset))
         for ch in self.failure_channels:
             b = self._bind(ch)
             names.append(ch)
             getters.append((b.get, 1.0, 0.0))
+            nodes.append((b.node, 1.0, 0.0))
         logs = []
         for li, (law, _, _, _, _) in enumerate(self._laws):
             for key in getattr(law, "logs", ()):
@@ -751,7 +809,7 @@ class Simulation:
                 logs.append((len(names), li, key))
                 names.append(key)
         index = {n: j for j, n in enumerate(names)}
-        return {"names": names, "getters": getters, "logs": logs, "index": index}
+        return {"names": names, "getters": getters, "nodes": nodes, "logs": logs, "index": index}
 
 
 class Run:
@@ -768,6 +826,9 @@ class Run:
         Time of the instant the run rests at, s.
     reason : str or None
         Why the run stopped (a condition's reason), or None while it goes on.
+    loop_reason : str or None
+        Why the run's loop is the interpreter's, or None when JSBSim and its law step in compiled
+        segments between samples (:mod:`afcs.sim.native`).
     """
 
     def __init__(self, sim, record_hz=None, progress=None, duration=None):
@@ -806,7 +867,8 @@ class Run:
         self._record = _compiled_list(rec["getters"])
         self._logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
         watch, self._watched = sim._watch(conds)
-        self._advance = _compiled_advance(f.run, watch)
+        self._advance = _compiled_advance(f.run, [(b.get, b.scale, b.offset, lo, hi) for b, lo, hi in watch])
+        self._native, self.loop_reason = _native_segments(sim, self._t0, watch, rec, conds)
         self._quiet, self._always = _compiled_quiet(conds, rec["index"])
         # the same test on the signals now (Run.check): a row of just the conditions' signals
         now = list(dict.fromkeys([n for n, _ in self._cond_cols] +
@@ -822,7 +884,12 @@ class Run:
         row += self._record()
         row += self._logged(self._law_out)
         self._rows.append(row)
-        checked = self._always if self._quiet(row) else self._conds
+        return self._check_row(t, row, self._quiet(row))
+
+    def _check_row(self, t, row, quiet):
+        """The conditions on a recorded `row` at `t`: those without a sample envelope if `quiet` (every
+        signal inside the others' envelopes), else all; the stop reason or None."""
+        checked = self._always if quiet else self._conds
         if checked:
             values = {n: row[j] for n, j in self._cond_cols}
             for cond in checked:
@@ -859,7 +926,12 @@ class Run:
         events, advance, record, logged, law_out = (self._events, self._advance, self._record, self._logged,
                                                     self._law_out)
         getters, cond_cols, watched = self._rec["getters"], self._cond_cols, self._watched
-        laws = self._laws
+        laws, native = self._laws, self._native
+        if native is not None:
+            io = native.io
+            ip, fp, meas, out, row = io.ip, io.fp, io.meas, io.out, io.row
+            from .native import LAW as flags, NOT_QUIET, SAMPLE
+            always = self._always
         progress, duration = self._progress, self._duration
         prog_every = max(base, (int(round(duration / dt)) // 100) // base * base) if progress and duration else 0
         reason = None
@@ -874,28 +946,54 @@ class Run:
                     for key, val in ev.set.items():
                         self.sim.set(key, val)
                     self._applied.append(ev)
-                li = 0
-                for div, law_step in laws:
-                    if k % div == 0:
-                        law_out[li] = law_step(t)
-                    li += 1
-                if k % rec_div == 0 or k == k_end:
-                    reason = self._sample(t)
-                    if reason:
-                        break
-                if k == k_end:
-                    break
-                # JSBSim steps up to the next instant something happens
-                k_next = min((k // base + 1) * base, k_end)
+                # (the run's first instant is the interpreter's: a model's JSBSim exception there is
+                # reported, where inside a compiled segment it would end the process)
+                seg = native.spec() if native is not None and k > 0 else None
+                sampled = k % rec_div == 0 or k == k_end
+                # JSBSim then steps up to the next instant something happens (the interpreter's laws'
+                # next step; a compiled segment's next sample, it takes the law's steps itself)
+                step = base if seg is None else rec_div
+                k_next = min((k // step + 1) * step, k_end)
                 if events:
                     k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
                     if k < k_ev < k_next:
                         k_next = k_ev
-                kk, stop = k, None
-                while kk < k_next:
-                    done = advance(k_next - kk)
-                    if not done:
+                if seg is None:
+                    li = 0
+                    for div, law_step in laws:
+                        if k % div == 0:
+                            law_out[li] = law_step(t)
+                        li += 1
+                    if sampled:
+                        reason = self._sample(t)
+                        if reason:
+                            break
+                    if k == k_end:
                         break
+                    done = advance(k_next - k)
+                else:
+                    seg, state = seg
+                    if law_out and law_out[0] is not out:
+                        out[:] = law_out[0]      # the interpreter's last step (commands and logs)
+                        law_out[0] = out
+                    # the law's step here, the sample, and the steps to k_next in one call, unless the
+                    # sample must be checked before the steps
+                    last = k == k_end or (sampled and always)
+                    done = seg(ip, fp, meas, out, row, k, k if last else k_next, flags | sampled * SAMPLE, *state)
+                    if sampled:
+                        values = row.tolist()
+                        self._rows.append(values)
+                        if done == NOT_QUIET or always:
+                            reason = self._check_row(t, values, done != NOT_QUIET)
+                            if reason:
+                                break
+                            if k == k_end:
+                                break
+                            done = seg(ip, fp, meas, out, row, k, k_next, 0, *state)
+                    if k == k_end:
+                        break
+                kk, stop = k, None
+                while done:
                     # a watched signal left its envelope between samples: check there (reading
                     # only the conditions' signals: on the ground this happens at every step)
                     kk += done
@@ -906,6 +1004,11 @@ class Run:
                     if stop:
                         self._rows.append([tt] + record() + logged(law_out))
                         break
+                    if kk == k_next:
+                        break
+                    # resumed, a segment takes the law's step there
+                    done = advance(k_next - kk) if seg is None else seg(ip, fp, meas, out, row, kk, k_next, flags,
+                                                                        *state)
                 if stop:
                     reason, k, t = stop, kk, tt
                     break

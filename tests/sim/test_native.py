@@ -1,0 +1,249 @@
+"""The closed loop in compiled segments (afcs.sim.native): the interpreted loop's results bit for bit.
+
+Every run here flies twice, compiled and interpreted, and compares the whole time series, the stop
+reason and the instant it stopped at: a segment that took a law step one JSBSim step early, lost an
+event, skipped a sample or a watched signal, or converted a unit differently would differ.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from afcs.laws import CascadedPID, Waypoints
+from afcs.scenarios.qballx4 import hover_simulation
+from afcs.sim import native
+from afcs.sim.conditions import Condition
+from afcs.sim.events import Event
+
+pytestmark = pytest.mark.skipif(native.unavailable() is not None,
+                                reason=f"compiled segments unavailable here: {native.unavailable()}")
+
+
+def _fly(compiled, duration=4.0, build=None, pieces=None, law=True, record_hz=None):
+    sim, geo = hover_simulation()
+    sim.native_loop = compiled
+    ref = Waypoints([0.0, duration], [(0.0, 0.0, -1.0), (1.0, 1.0, -1.5)])
+    pid = CascadedPID(geo, ref) if law else None
+    if pid is not None:
+        sim.add_law(pid)
+    if build is not None:
+        build(sim, pid)
+    run = sim.start(record_hz=record_hz)
+    steps = int(round(duration / sim.dt))
+    for n in pieces or [steps]:
+        if run.advance(n):
+            break
+    res = run.finish()
+    return res, run
+
+
+def _same(build=None, **kw):
+    (a, ra), (b, rb) = _fly(True, build=build, **kw), (_fly(False, build=build, **kw))
+    assert ra.loop_reason is None, ra.loop_reason
+    assert rb.loop_reason == "Simulation.native_loop is off"
+    assert list(a.timeseries.columns) == list(b.timeseries.columns)
+    A, B = a.timeseries.to_numpy(), b.timeseries.to_numpy()
+    assert A.shape == B.shape
+    assert np.array_equal(A, B, equal_nan=True), np.nanmax(np.abs(A - B))
+    # and the signs of zeros too (a scale of 1 multiplied in would make -0.0 +0.0)
+    assert np.array_equal(np.signbit(A), np.signbit(B))
+    assert (a.reason, a.t_end) == (b.reason, b.t_end)
+    return a
+
+
+def test_a_waypoint_flight_is_the_interpreted_loops_bit_for_bit():
+    res = _same(duration=6.0)
+    assert res.reason == "completed" and len(res.timeseries) == 301
+    # it flew: the reference moved it a metre north and east
+    assert res.timeseries.x.iloc[-1] == pytest.approx(1.0, abs=0.05)
+
+
+def test_events_between_samples_and_a_law_at_another_rate():
+    def build(sim, pid):
+        sim.add_event(Event(1.0037, {"failures/rotor[2]/effectiveness": 0.8}))   # not on a law step
+        sim.add_event(Event(2.5, {"failures/rotor[2]/effectiveness": 1.0}))
+
+    _same(build, duration=4.0, record_hz=40.0)
+
+
+def test_a_law_whose_period_does_not_divide_the_samples():
+    def build(sim, pid):
+        pid.rate_hz = 400.0 / 3.0          # every 3 JSBSim steps against samples every 8
+
+    _same(build, duration=3.0)
+
+
+def test_a_crash_stops_both_at_the_same_step_with_the_same_row():
+    """A rotor lost: the watch on the attitude finds the limit between two samples."""
+    def build(sim, pid):
+        sim.add_event(Event(0.5, {"failures/rotor[1]/effectiveness": 0.0}))
+
+    res = _same(build, duration=5.0)
+    assert res.reason.startswith(("attitude-limit", "ground-impact")), res.reason
+    assert res.t_end < 5.0
+    assert round(res.t_end * 400) % 8 != 0          # stopped between samples, by the watch
+
+
+def test_a_condition_without_a_sample_envelope_is_checked_on_every_sample():
+    class LateStop(Condition):
+        name = "late"
+        signals = ("x",)
+
+        def check(self, t, values):
+            return f"late: x = {values['x']:.3f} m at t = {t:.3f} s" if values["x"] > 0.3 else None
+
+        def sample_envelope(self):
+            return None
+
+    res = _same(lambda sim, pid: sim.add_condition(LateStop()), duration=6.0)
+    assert res.reason.startswith("late")
+
+
+def test_pieces_of_odd_lengths_as_a_learning_environment_advances():
+    _same(pieces=[1, 7, 3, 13, 2, 400, 5, 169], duration=1.5)
+
+
+def test_no_law():
+    _same(law=False, duration=2.0)
+
+
+def test_a_mixed_run_switches_between_the_two_paths_and_stays_the_same():
+    """The law's reference becomes one the segment cannot compile at 1 s (its native_step gives None
+    from then on) and a Waypoints again at 2 s: the interpreter takes the instants in between."""
+    class _Callable:
+        def __init__(self, w):
+            self.w = w
+
+        def __call__(self, t):
+            return self.w(t)
+
+    def fly(compiled):
+        sim, geo = hover_simulation()
+        sim.native_loop = compiled
+        w = Waypoints([0.0, 3.0], [(0.0, 0.0, -1.0), (1.0, 0.5, -1.5)])
+        law = CascadedPID(geo, w)
+        sim.add_law(law)
+        run = sim.start()
+        run.advance(400)                       # 1 s
+        law.reference = _Callable(w)
+        run.advance(401)                       # to an instant between samples
+        law.reference = w
+        run.advance(399)
+        return run.finish(), run
+
+    (a, ra), (b, _) = fly(True), fly(False)
+    assert ra.loop_reason is None
+    A, B = a.timeseries.to_numpy(), b.timeseries.to_numpy()
+    assert np.array_equal(A, B, equal_nan=True)
+
+
+@pytest.mark.parametrize("case, why", [
+    ("off", "native_loop is off"),
+    ("two laws", "more than one law"),
+    ("sensors", "through sensors"),
+    ("step replaced", "no compiled segment"),
+    ("instance's step_vector", "no compiled segment"),
+])
+def test_runs_it_cannot_compile_say_why_and_run_interpreted(case, why):
+    from afcs.laws.base import Law
+    from afcs.sim.sensors import SensorGroup, SensorSpec, SensorSuite
+
+    sim, geo = hover_simulation()
+    ref = Waypoints([0.0, 1.0], [(0.0, 0.0, -1.0), (0.0, 0.0, -1.0)])
+    if case == "off":
+        sim.native_loop = False
+        sim.add_law(CascadedPID(geo, ref))
+    elif case == "two laws":
+        class Idle(Law):
+            rate_hz = 50.0
+            measures = ("x",)
+
+            def step(self, t, m):
+                return {}
+
+        sim.add_law(CascadedPID(geo, ref))
+        sim.add_law(Idle())
+    elif case == "sensors":
+        suite = SensorSuite([SensorGroup("all", {n: SensorSpec() for n in CascadedPID.measures})])
+        sim.add_law(CascadedPID(geo, ref), sensors=suite)
+    elif case == "instance's step_vector":
+        law = CascadedPID(geo, ref)
+        law.step_vector = law.step_vector          # a learning environment's wrapper does so
+        sim.add_law(law)
+    else:
+        class Logged(CascadedPID):
+            def step(self, t, m):
+                return super().step(t, m)
+
+        sim.add_law(Logged(geo, ref))
+    run = sim.start()
+    assert why in run.loop_reason
+    run.advance(40)
+    assert run.finish().reason == "completed"
+
+
+def test_the_process_switch(monkeypatch):
+    monkeypatch.setenv("AFCS_NATIVE_LOOP", "0")
+    assert native.unavailable() == "AFCS_NATIVE_LOOP is off"
+    sim, geo = hover_simulation()
+    sim.add_law(CascadedPID(geo, Waypoints([0.0, 1.0], [(0.0, 0.0, -1.0), (0.0, 0.0, -1.0)])))
+    assert sim.start().loop_reason == "AFCS_NATIVE_LOOP is off"
+
+
+def test_numba_disabled_is_refused(monkeypatch):
+    monkeypatch.setattr(native.numba.config, "DISABLE_JIT", True)
+    assert "NUMBA_DISABLE_JIT" in native._probe()
+
+
+def test_the_layout_checks_refuse_other_objects():
+    import jsbsim
+
+    sim, _ = hover_simulation()
+    sim.initialize()
+    assert native.exec_pointer(sim.fdm)
+    with pytest.raises(RuntimeError, match="FGFDMExec"):
+        native.exec_pointer(object())
+    node = sim.fdm.get_property_manager().get_node("simulation/sim-time-sec", False)
+    ptr = native.node_pointer(node)
+    assert native.node_value(ptr) == node.get_double_value() == sim.fdm.get_sim_time()
+    with pytest.raises(RuntimeError, match="FGPropertyNode"):
+        native.node_pointer(sim.fdm)
+    # a node read natively follows JSBSim as it steps
+    sim.fdm.run()
+    assert native.node_value(ptr) == sim.fdm.get_sim_time() > 0
+    assert isinstance(sim.fdm, jsbsim.FGFDMExec)
+
+
+def test_the_arrays_lay_out_each_kind_where_the_helpers_read_it():
+    """Io's layout against the helpers: measurements read, commands written, a watched signal found
+    outside its interval, a sample's row and its tests, on real nodes of a model."""
+    sim, geo = hover_simulation()
+    sim.initialize()
+    b = {n: sim._bind(n) for n in ("h", "phi", "x", "pwm1", "pwm2")}
+    io = native.Io(sim.fdm, 0.5, 0.25, 3,
+                   [(b["h"].node, b["h"].scale, b["h"].offset), (b["phi"].node, 1.0, 0.0)],
+                   [(b["pwm1"].node, b["pwm1"].scale, b["pwm1"].offset), (b["pwm2"].node, 1.0, 0.0)],
+                   [(b["h"].node, b["h"].scale, b["h"].offset, 5.0, math.inf)],
+                   [(b["x"].node, b["x"].scale, b["x"].offset), (b["h"].node, b["h"].scale, b["h"].offset)],
+                   4, 2, [(2, 0.0, 0.5)])
+    native.read_measures(io.ip, io.fp, io.meas)
+    assert list(io.meas) == [sim.get("h"), sim.get("phi")]
+    io.out[:] = [0.031, 0.032, 7.0, 8.0]
+    native.write_commands(io.ip, io.fp, io.out)
+    assert (sim.get("pwm1"), sim.get("pwm2")) == (0.031, 0.032)
+    assert native.law_due(io.ip, 6) and not native.law_due(io.ip, 7)
+    assert native.instant(io.fp, 4) == 0.5 + 4 * 0.25
+    quiet = native.sample(io.ip, io.fp, io.row, io.out, 1.25)
+    assert list(io.row) == [1.25, sim.get("x"), sim.get("h"), 7.0, 8.0]
+    assert quiet is (0.0 < sim.get("h") < 0.5)
+    # a scale of 1 and an offset of 0 are left out, as the interpreted loop leaves them out: -0.0 stays
+    b["pwm2"].node.set_double_value(-0.0)
+    zero = native.Io(sim.fdm, 0.0, 0.25, 1, [(b["pwm2"].node, 1.0, 0.0)], [], [], [], 0, 0, [])
+    native.read_measures(zero.ip, zero.fp, zero.meas)
+    assert math.copysign(1.0, zero.meas[0]) == math.copysign(1.0, sim.reader(["pwm2"])()[0]) == -1.0
+    t = sim.fdm.get_sim_time()
+    assert native.step_watched(io.ip, io.fp)          # h of about 1 m is outside (5, inf)
+    assert sim.fdm.get_sim_time() == pytest.approx(t + sim.dt)
