@@ -27,10 +27,10 @@ def _fly(compiled, duration=4.0, build=None, pieces=None, law=True, record_hz=No
     sim.native_loop = compiled
     ref = Waypoints([0.0, duration], [(0.0, 0.0, -1.0), (1.0, 1.0, -1.5)])
     pid = CascadedPID(geo, ref) if law else None
+    if build is not None:
+        build(sim, pid)                   # before the law is added: its rate is taken then
     if pid is not None:
         sim.add_law(pid)
-    if build is not None:
-        build(sim, pid)
     run = sim.start(record_hz=record_hz)
     steps = int(round(duration / sim.dt))
     for n in pieces or [steps]:
@@ -62,18 +62,36 @@ def test_a_waypoint_flight_is_the_interpreted_loops_bit_for_bit():
 
 
 def test_events_between_samples_and_a_law_at_another_rate():
+    """Events land at their own JSBSim step, not at the next sample: the rotor's loss shows from the first
+    sample after 1.0037 s to the last before 2.5 s, and moves the flight off the healthy one."""
     def build(sim, pid):
         sim.add_event(Event(1.0037, {"failures/rotor[2]/effectiveness": 0.8}))   # not on a law step
         sim.add_event(Event(2.5, {"failures/rotor[2]/effectiveness": 1.0}))
 
-    _same(build, duration=4.0, record_hz=40.0)
+    res = _same(build, duration=4.0, record_hz=40.0)
+    ts = res.timeseries.set_index("t")
+    eff = ts["failures/rotor[2]/effectiveness"]
+    assert eff[1.0] == 1.0 and eff[1.025] == 0.8 and eff[2.475] == 0.8 and eff[2.5] == 1.0
+    assert [e.t for e in res.events] == [1.0037, 2.5]
+    healthy = _same(None, duration=4.0, record_hz=40.0).timeseries.set_index("t")
+    assert (ts.loc[1.0, "phi"] == healthy.loc[1.0, "phi"]) and abs(ts.loc[1.5, "phi"] - healthy.loc[1.5, "phi"]) > 1e-4
 
 
 def test_a_law_whose_period_does_not_divide_the_samples():
+    """At 400/3 Hz the law writes its PWMs every third JSBSim step: recorded at every step, the commands
+    change only on those (a segment stepping the law at another period would show it here)."""
     def build(sim, pid):
         pid.rate_hz = 400.0 / 3.0          # every 3 JSBSim steps against samples every 8
 
-    _same(build, duration=3.0)
+    res = _same(build, duration=1.0, record_hz=400.0)
+    pwm = res.timeseries["pwm1"].to_numpy()
+    changed = np.flatnonzero(np.diff(pwm)) + 1          # the rows (JSBSim steps) where the command moved
+    assert len(changed) > 100
+    assert set(changed % 3) == {0}
+    # and at 50 Hz sampling, the same run bit for bit (the samples do not change the flight)
+    coarse = _same(build, duration=1.0).timeseries
+    fine = res.timeseries.set_index("t").loc[coarse["t"]]
+    assert np.array_equal(coarse.drop(columns="t").to_numpy(), fine.to_numpy())
 
 
 def test_a_crash_stops_both_at_the_same_step_with_the_same_row():
@@ -103,11 +121,20 @@ def test_a_condition_without_a_sample_envelope_is_checked_on_every_sample():
 
 
 def test_pieces_of_odd_lengths_as_a_learning_environment_advances():
-    _same(pieces=[1, 7, 3, 13, 2, 400, 5, 169], duration=1.5)
+    """A run advanced in pieces that end between samples and between law steps is the run in one go."""
+    pieces = _same(pieces=[1, 7, 3, 13, 2, 400, 5, 169], duration=1.5)
+    whole, _ = _fly(True, duration=1.5)
+    assert len(pieces.timeseries) == 76 and pieces.reason == "completed"
+    assert np.array_equal(pieces.timeseries.to_numpy(), whole.timeseries.to_numpy(), equal_nan=True)
 
 
 def test_no_law():
-    _same(law=False, duration=2.0)
+    """With no law the commands stay where they were set (the hover PWMs) and the trimmed model hovers."""
+    res = _same(law=False, duration=2.0)
+    sim, geo = hover_simulation()
+    ts = res.timeseries
+    assert (ts[[f"pwm{i}" for i in range(1, 5)]] == geo.hover_pwm).all().all()
+    assert res.reason == "completed" and ts.h.sub(1.0).abs().max() < 0.02
 
 
 def test_a_mixed_run_switches_between_the_two_paths_and_stays_the_same():
@@ -193,9 +220,30 @@ def test_the_process_switch(monkeypatch):
     assert sim.start().loop_reason == "AFCS_NATIVE_LOOP is off"
 
 
+@pytest.mark.parametrize("value", ["2", "of", "nein"])
+def test_a_switch_value_that_is_neither_on_nor_off_is_refused(monkeypatch, value):
+    from afcs import ParameterError
+
+    monkeypatch.setenv("AFCS_NATIVE_LOOP", value)
+    with pytest.raises(ParameterError, match=f"AFCS_NATIVE_LOOP='{value}': expected one of"):
+        native.unavailable()
+    monkeypatch.setenv("AFCS_NATIVE_LOOP", " Off ")
+    assert native.unavailable() == "AFCS_NATIVE_LOOP is off"
+
+
+@pytest.mark.parametrize("value", ["no", 0, None])
+def test_native_loop_must_be_a_bool(value):
+    from afcs import ParameterError
+
+    sim, _ = hover_simulation()
+    sim.native_loop = value
+    with pytest.raises(ParameterError, match="native_loop must be True or False"):
+        sim.start()
+
+
 def test_numba_disabled_is_refused(monkeypatch):
     monkeypatch.setattr(native.numba.config, "DISABLE_JIT", True)
-    assert "NUMBA_DISABLE_JIT" in native._probe()
+    assert "NUMBA_DISABLE_JIT" in native._probe.__wrapped__()[0]
 
 
 def test_the_layout_checks_refuse_other_objects():

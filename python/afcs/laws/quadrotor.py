@@ -15,23 +15,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from ..lazy import module_on_first_use
 from ..validation import check_numbers, check_real
 from .base import Law, vector_step_of
 from .pid import PIDGains
 from .references import Waypoints
 
-_KERNELS = None
-
-
-def _kernels():
-    """The compiled steps (afcs.laws.kernels), imported on first use: numba is not needed to list
-    the scenarios."""
-    global _KERNELS
-    if _KERNELS is None:
-        from . import kernels
-
-        _KERNELS = kernels
-    return _KERNELS
+# the compiled steps (afcs.laws.kernels): numba's, loaded with the first law, not to list the scenarios
+_kernels = module_on_first_use(".kernels", __package__)
 
 
 @dataclass(frozen=True)
@@ -231,7 +222,7 @@ class CascadedPID(Law):
     def step_vector(self, t, v):
         """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the commands
         then the logs (:attr:`commands` + :attr:`logs` order) out. What a Simulation calls."""
-        k = _KERNELS or _kernels()
+        k = _kernels()
         w = self._waypoints
         if w is not None:
             return k.cascaded_pid_waypoints(self._integral, self._par, w[0], w[1], t, *v)
@@ -247,7 +238,7 @@ class CascadedPID(Law):
         w = self._waypoints
         if w is None:
             return None
-        return (_KERNELS or _kernels()).cascaded_pid_segment, (self._integral, self._par, w[0], w[1])
+        return _kernels().cascaded_pid_segment, (self._integral, self._par, w[0], w[1])
 
 
 def thrust_and_attitude(accel, psi, gravity, max_tilt):

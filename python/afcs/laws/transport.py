@@ -24,6 +24,7 @@ from functools import cached_property
 
 from ..earth import radii_of_curvature
 from ..errors import ParameterError
+from ..lazy import module_on_first_use
 from ..validation import check_numbers
 from .base import Law, vector_step_of
 
@@ -44,18 +45,8 @@ def _clip(x, lo, hi):
     return lo if x < lo else (hi if x > hi else x)
 
 
-_KERNELS = None
-
-
-def _kernels():
-    """The compiled steps (afcs.laws.transport_kernels), imported on first use: numba is not needed
-    to list the scenarios."""
-    global _KERNELS
-    if _KERNELS is None:
-        from . import transport_kernels
-
-        _KERNELS = transport_kernels
-    return _KERNELS
+# the compiled steps (afcs.laws.transport_kernels): numba's, loaded with the first law, not to list the scenarios
+_kernels = module_on_first_use(".transport_kernels", __package__)
 
 
 @dataclass(frozen=True)
@@ -119,7 +110,7 @@ class ApproachPath:
             deviation (rad, positive right of the centreline as seen
             inbound), glideslope deviation (rad, positive above the path).
         """
-        return (_KERNELS or _kernels()).ils_deviations(float(lat), float(lon), float(h), *self._frame)
+        return _kernels().ils_deviations(float(lat), float(lon), float(h), *self._frame)
 
     @cached_property
     def _frame(self):
@@ -381,7 +372,7 @@ class ApproachGuidance:
             (calibrated, m/s), ``flaps`` (rad), ``gear``, and the path
             deviations ``along_m``, ``cross_m``, ``loc_dev``, ``gs_dev``.
         """
-        res = (_KERNELS or _kernels()).approach_guidance(
+        res = _kernels().approach_guidance(
             self._state, self._par, float(t), float(m["lat"]), float(m["lon"]), float(m["h"]),
             float(m["vground"]), float(m["vn"]), float(m["ve"]), float(m["psi"]))
         if res[0] != self._noted:

@@ -54,6 +54,7 @@ instant takes is not: for a model being written, set ``AFCS_NATIVE_LOOP=0``.
 from __future__ import annotations
 
 import ctypes
+import functools
 import math
 import os
 
@@ -84,7 +85,8 @@ _NODE_SIZE, _NODE_VTAB, _NODE_THIS = 32, 16, 24
 (RUN, GET, SET, EXEC, DIV, N_MEAS, N_CMD, N_WATCH, N_REC, N_TEST, N_LOG,
  P_MEAS, P_CMD, P_WATCH, P_REC, P_TEST, F_MEAS, F_CMD, F_WATCH, F_REC, F_TEST, HEAD) = range(22)
 
-_cache = {}
+#: AFCS_NATIVE_LOOP's values: what turns compiled segments on, what turns them off.
+SWITCH_ON, SWITCH_OFF = ("1", "true", "yes", "on"), ("0", "false", "no", "off")
 
 
 def _word(address):
@@ -92,30 +94,43 @@ def _word(address):
 
 
 def unavailable():
-    """Why compiled segments cannot run in this process (a sentence), or None when they can."""
-    if "reason" not in _cache:
-        _cache["reason"] = _probe()
-    if os.environ.get("AFCS_NATIVE_LOOP", "1").strip() in ("0", "false", "no", "off"):
+    """Why compiled segments cannot run in this process (a sentence), or None when they can.
+
+    Raises
+    ------
+    afcs.ParameterError
+        If ``AFCS_NATIVE_LOOP`` is set to something else than one of :data:`SWITCH_ON` or
+        :data:`SWITCH_OFF` (a typo would otherwise change the loop without a word).
+    """
+    switch = os.environ.get("AFCS_NATIVE_LOOP", "1").strip().lower()
+    if switch in SWITCH_OFF:
         return "AFCS_NATIVE_LOOP is off"
-    return _cache["reason"]
+    if switch not in SWITCH_ON:
+        from ..errors import ParameterError
+
+        raise ParameterError(f"AFCS_NATIVE_LOOP={os.environ['AFCS_NATIVE_LOOP']!r}: expected one of "
+                             f"{', '.join(SWITCH_ON)} (on) or {', '.join(SWITCH_OFF)} (off)")
+    return _probe()[0]
 
 
+@functools.lru_cache(maxsize=None)
 def _probe():
+    """``(why not, None)``, or ``(None, the entry points' addresses)``: once a process."""
     import jsbsim
 
     if numba.config.DISABLE_JIT:
-        return "numba's compilation is disabled (NUMBA_DISABLE_JIT)"
+        return "numba's compilation is disabled (NUMBA_DISABLE_JIT)", None
     if not jsbsim.__version__.startswith(LAYOUT_RELEASES):
-        return f"jsbsim {jsbsim.__version__}: the binding's layout is checked for {', '.join(LAYOUT_RELEASES)}x only"
+        return (f"jsbsim {jsbsim.__version__}: the binding's layout is checked for {', '.join(LAYOUT_RELEASES)}x "
+                "only"), None
     if jsbsim.FGFDMExec.__basicsize__ != _EXEC_SIZE or jsbsim.FGPropertyNode.__basicsize__ != _NODE_SIZE:
-        return "jsbsim's binding objects are not of the layout checked"
+        return "jsbsim's binding objects are not of the layout checked", None
     try:
         lib = ctypes.CDLL(jsbsim._jsbsim.__file__)
-        addresses = {k: ctypes.cast(getattr(lib, s), ctypes.c_void_p).value for k, s in _SYMBOLS.items()}
+        return None, tuple(ctypes.cast(getattr(lib, _SYMBOLS[k]), ctypes.c_void_p).value
+                           for k in ("run", "get", "set"))
     except (OSError, AttributeError) as exc:
-        return f"jsbsim's extension does not export its entry points ({exc})"
-    _cache["entry"] = addresses
-    return None
+        return f"jsbsim's extension does not export its entry points ({exc})", None
 
 
 def entry_points():
@@ -123,8 +138,7 @@ def entry_points():
     reason = unavailable()
     if reason:
         raise RuntimeError(f"compiled segments unavailable: {reason}")
-    e = _cache["entry"]
-    return e["run"], e["get"], e["set"]
+    return _probe()[1]
 
 
 def exec_pointer(fdm):

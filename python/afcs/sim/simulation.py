@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from ..errors import AfcsError, ModelLoadError, PropertyError, SimulationDiverged, UnknownNameError
+from ..errors import AfcsError, ModelLoadError, ParameterError, PropertyError, SimulationDiverged, UnknownNameError
 from .events import Event  # noqa: F401  (re-exported: afcs.sim.simulation.Event)
 from .results import SimResult
 from ..root import jsbsim_root
@@ -250,6 +250,8 @@ def _native_segments(sim, t0, watch, rec, conds):
     """``(segments, None)`` when the run's loop can be compiled (:mod:`afcs.sim.native`), else
     ``(None, why not)``: no law or one law whose class gives a :meth:`~afcs.laws.base.Law.native_step`
     beside the ``step_vector`` the loop would call, without sensors or brief measurements."""
+    if not isinstance(sim.native_loop, (bool, np.bool_)):
+        raise ParameterError(f"Simulation.native_loop must be True or False, got {sim.native_loop!r}")
     if not sim.native_loop:
         return None, "Simulation.native_loop is off"
     if len(sim._laws) > 1:
