@@ -362,8 +362,9 @@ class NavBenchResult:
         flight (its steps and its result, after the trim and the model's loading) without and with the
         Navigator (``cpu_without_s``, ``cpu_with_s``), ``share``, the Navigator's added CPU time over the
         flight's without it (the median over ``chunks`` paired chunks, ``share_p10`` and ``share_p90``
-        their spread: :func:`_paired_flights`); from one
-        more run, the Navigator's ``steps``, their wall time ``navigator_wall_s`` and the median wall
+        their spread: :func:`_paired_flights`), ``loop`` how the flight with it ran (``"compiled"``: in
+        compiled segments, :mod:`afcs.sim.native`, as the one without; else why not); from one
+        more run in the interpreter, the Navigator's ``steps``, their wall time ``navigator_wall_s`` and the median wall
         microseconds of its steps by kind: ``plain_step_us`` (a step that queues its interval),
         ``log_step_us`` (one that runs the queued intervals and the 10 Hz diagnostics) and ``fix_step_us``
         (one that also takes a GNSS fix and its update); ``flown_share`` (``flown_share_p10``,
@@ -394,12 +395,19 @@ def _navigator_steps(imu_hz, seconds):
     from .nav.onboard import Navigator, NavSettings
     from .scenarios.ins import fly_profile
 
+    from .sim.simulation import Simulation
+
     times = []
     # timed on the step the Simulation calls (the vector step), marked as standing for the same step; the
-    # step's count (1: the reset's instant) and the navigator's fix and log periods say its kind
+    # step's count (1: the reset's instant) and the navigator's fix and log periods say its kind; in the
+    # interpreted loop (a compiled segment calls no Python step)
     with _timing(Navigator, "step_vector", lambda nav, dt: times.append((nav._k, nav._every, nav._log_every, dt)),
                  mark=vector_step_of(Navigator.step)):
-        fly_profile(NavSettings(imu_hz=imu_hz), seconds)
+        Simulation.native_loop = False
+        try:
+            fly_profile(NavSettings(imu_hz=imu_hz), seconds)
+        finally:
+            Simulation.native_loop = True
     kinds = {"plain": [], "log": [], "fix": []}
     for k, every, log_every, dt in times[1:]:
         kind = "fix" if every and (k - 1) % every == 0 else "log" if (k - 1) % log_every == 0 else "plain"
@@ -475,13 +483,14 @@ def _paired_flights(build, nav, seconds, record_hz, chunk_s=2.0):
         t = time.process_time()
         run.finish()
         total[i] += time.process_time() - t
+    loop = runs[1].loop_reason or "compiled"
     if not ratios:              # no chunk took measurable time
         return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": math.nan, "share_p10": math.nan,
-                "share_p90": math.nan, "chunks": 0}
+                "share_p90": math.nan, "chunks": 0, "loop": loop}
     r = sorted(ratios)
     return {"cpu_without_s": total[0], "cpu_with_s": total[1], "share": statistics.median(r) - 1.0,
             "share_p10": r[int(0.1 * (len(r) - 1))] - 1.0, "share_p90": r[int(math.ceil(0.9 * (len(r) - 1)))] - 1.0,
-            "chunks": len(r)}
+            "chunks": len(r), "loop": loop}
 
 
 def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.0)):
@@ -554,7 +563,7 @@ def bench_nav(rates=(100.0, 200.0, 400.0), duration=60.0, loop_rates=(40.0, 120.
         row.update(_navigator_steps(hz, seconds))
         flown = _paired_flights(lambda nav: profile_simulation(nav, seconds, flown=True), NavSettings(imu_hz=hz),
                                 seconds, RECORD_HZ)
-        row.update({f"flown_{k}": v for k, v in flown.items() if k.startswith("share")})
+        row.update({f"flown_{k}": v for k, v in flown.items() if k.startswith("share") or k == "loop"})
         in_loop.append(row)
     # the RECOVER scenarios fly 60 s at least
     return NavBenchResult(rows, in_loop, _flown_ftc(max(60.0, min(duration, 900.0))))
@@ -730,51 +739,64 @@ def bench_campaign(name="ch47-envelope", workers=(1, 2)):
 def bench_b747(scenario="recover-nominal", repeat=3):
     """The B747RECOVER's closed loop against raw JSBSim: a RECOVER scenario's runs, then as many raw steps.
 
-    The scenario's own runs are timed (its laws at 40 Hz, JSBSim at 120 Hz, its recorder), CPU time;
-    raw JSBSim then steps a fresh model from the same trim the same number of times. The pair is
-    repeated `repeat` times and each side's fastest kept: on a shared machine one JSBSim step's cost
-    moves by a third from one second to the next, and a ratio of two single runs with it.
+    The scenario's own runs are timed (its laws at 40 Hz, JSBSim at 120 Hz, its recorder), CPU time,
+    with the loop compiled where it can be (:mod:`afcs.sim.native`) and again in the interpreter
+    (``Simulation.native_loop = False``); raw JSBSim then steps a fresh model from the same trim the
+    same number of times. The three are repeated `repeat` times, taking turns, and each one's fastest
+    kept: on a shared machine one JSBSim step's cost moves by a third from one second to the next, and
+    a ratio of two single runs with it.
 
     Returns
     -------
     dict
         ``scenario``, ``steps``, ``closed_loop_us_per_step``, ``raw_us_per_step`` (the fastest of
-        each), ``ratio`` (raw over closed-loop time: 1 when the loop costs nothing) and ``repeat``.
+        each), ``ratio`` (raw over closed-loop time: 1 when the loop costs nothing), ``loop``
+        (``"compiled"``, or why the interpreter ran the first run), ``interpreted_us_per_step`` and
+        ``interpreted_ratio`` (the same runs in the interpreter), and ``repeat``.
     """
     from .scenarios import get_scenario
-    from .sim.simulation import Simulation
+    from .sim.simulation import Run, Simulation
 
-    run = Simulation.run
-    closed, raw_best, n = math.inf, math.inf, 0
+    run, start = Simulation.run, Run.__init__
+    best, raw_best, n, loop = {True: math.inf, False: math.inf}, math.inf, 0, None
     for _ in range(repeat):
-        spent = {"cpu": 0.0, "steps": 0, "sim": None}
+        for compiled in (True, False):
+            spent = {"cpu": 0.0, "steps": 0, "sim": None, "loop": []}
 
-        def timed(self, duration, *args, **kwargs):
-            t0 = time.process_time()
-            res = run(self, duration, *args, **kwargs)
-            spent["cpu"] += time.process_time() - t0
-            spent["steps"] += int(round((res.t_end - float(res.timeseries["t"].iloc[0])) / self.dt))
-            spent["sim"] = self
-            return res
+            def timed(self, duration, *args, **kwargs):
+                t0 = time.process_time()
+                res = run(self, duration, *args, **kwargs)
+                spent["cpu"] += time.process_time() - t0
+                spent["steps"] += int(round((res.t_end - float(res.timeseries["t"].iloc[0])) / self.dt))
+                spent["sim"] = self
+                return res
 
-        Simulation.run = timed
-        try:
-            get_scenario(scenario).run()
-        finally:
-            Simulation.run = run
+            def started(self, *args, **kwargs):
+                start(self, *args, **kwargs)
+                spent["loop"].append(self.loop_reason)
+
+            Simulation.run, Run.__init__, Simulation.native_loop = timed, started, compiled
+            try:
+                get_scenario(scenario).run()
+            finally:
+                Simulation.run, Run.__init__, Simulation.native_loop = run, start, True
+            if compiled and loop is None:
+                loop = spent["loop"][0] or "compiled"
+            n = spent["steps"]
+            best[compiled] = min(best[compiled], spent["cpu"] / n)
         first = spent["sim"]
         raw = Simulation(first.vehicle, dt=first.dt)
         raw.set_trim(first._trim)
         raw.initialize()
         step = raw.fdm.run
-        n = spent["steps"]
         t0 = time.process_time()
         for _ in range(n):
             step()
         raw_best = min(raw_best, (time.process_time() - t0) / n)
-        closed = min(closed, spent["cpu"] / n)
-    return {"scenario": scenario, "steps": n, "closed_loop_us_per_step": 1e6 * closed,
-            "raw_us_per_step": 1e6 * raw_best, "ratio": raw_best / closed, "repeat": repeat}
+    return {"scenario": scenario, "steps": n, "closed_loop_us_per_step": 1e6 * best[True],
+            "raw_us_per_step": 1e6 * raw_best, "ratio": raw_best / best[True], "loop": loop,
+            "interpreted_us_per_step": 1e6 * best[False], "interpreted_ratio": raw_best / best[False],
+            "repeat": repeat}
 
 
 #: gymnasium-jsbsim's environment beside ours: its heading and altitude hold on its transport (the A320), the

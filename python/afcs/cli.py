@@ -775,7 +775,10 @@ def cmd_bench(args):
                   f"{100.0 * r['share']:11.0f}% {spread:>10} {r['plain_step_us']:17.1f} {r['log_step_us']:6.1f} "
                   f"{r['fix_step_us']:6.1f} {100.0 * r['flown_share']:11.0f}% {flown:>10}")
         print("added share: the Navigator beside the autopilot, against the flight without it; flown on it: the "
-              "autopilot flying on its solution, against flying on the truth")
+              "autopilot flying on its solution, against flying on the truth; us a step: the Navigator's steps in "
+              "the interpreted loop")
+        loops = sorted({r[k] for r in res.in_loop for k in ("loop", "flown_loop")})
+        print(f"the flights' loop: {', '.join(loops)}")
         f = res.flown_ftc
         print(f"A fault-tolerant law flying on it ({f['scenario']} -p control={f['control']} -p nav=ins, "
               f"{f['simulated_s']:.0f} s simulated, {f['steps']} law steps): the chain "
@@ -835,7 +838,9 @@ def cmd_bench(args):
         print(f"B747RECOVER, {res['scenario']} ({res['steps']} JSBSim steps at 120 Hz, laws at 40 Hz; CPU time, "
               f"fastest of {res['repeat']} pairs):")
         print(f"  closed loop {res['closed_loop_us_per_step']:.1f} us a step, raw JSBSim {res['raw_us_per_step']:.1f} "
-              f"us a step: ratio {res['ratio']:.2f}")
+              f"us a step: ratio {res['ratio']:.2f} (loop: {res['loop']})")
+        print(f"  the same in the interpreter {res['interpreted_us_per_step']:.1f} us a step: ratio "
+              f"{res['interpreted_ratio']:.2f}")
         return 0
     if args.nmpc:
         res = bench_nmpc(duration=args.duration if args.duration != 30.0 else 10.0, estimate=not args.no_estimate)

@@ -314,6 +314,7 @@ def test_brief_steps_fly_the_flight_full_reads_fly(imu_hz, flown):
 
     for brief in (True, False):
         sim = profile_simulation(NavSettings(imu_hz=imu_hz, seed=5), 12.0, flown=flown)
+        sim.native_loop = False             # brief reads are the interpreter's (a segment reads all)
         law = next(law for law, *_ in sim._laws if isinstance(law, cls))
         if not brief:
             law.brief_measures = 0          # read in full at every step

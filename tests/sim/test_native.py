@@ -167,12 +167,59 @@ def test_a_mixed_run_switches_between_the_two_paths_and_stays_the_same():
     assert np.array_equal(A, B, equal_nan=True)
 
 
+def _profile(compiled, seconds, change=None):
+    """The B747RECOVER's profile on its yaw damper and autopilot (two laws, composed into one segment),
+    `change(yaw_damper)` applied halfway."""
+    from afcs.scenarios.ins import profile_simulation
+
+    sim = profile_simulation(None, seconds)
+    sim.native_loop = compiled
+    run = sim.start(record_hz=10)
+    half = int(round(seconds / 2 / sim.dt))
+    run.advance(half)
+    if change is not None:
+        change(sim._laws[0][0])
+    run.advance(int(round(seconds / sim.dt)) - half)
+    res = run.finish()
+    return res, run, sim._laws[1][0]
+
+
+def test_two_laws_in_one_segment_fly_the_interpreted_loops_flight():
+    """The yaw damper and the autopilot at 40 Hz beside JSBSim at 120 Hz, composed, through the first
+    turn's entry: the whole record bit for bit, and the phases' entry times the autopilot noted."""
+    (a, ra, ap_a), (b, rb, ap_b) = _profile(True, 150.0), _profile(False, 150.0)
+    assert ra.loop_reason is None and rb.loop_reason == "Simulation.native_loop is off"
+    A, B = a.timeseries.to_numpy(), b.timeseries.to_numpy()
+    assert A.shape == B.shape == (1501, len(b.timeseries.columns))
+    assert np.array_equal(A, B, equal_nan=True) and np.array_equal(np.signbit(A), np.signbit(B))
+    # the phases a segment entered are noted when read, in the order they were entered
+    assert list(ap_a.events.items()) == list(ap_b.events.items())
+    assert list(ap_a.events) == ["normal", "straight-and-level", "turn"] and 130.0 < ap_a.events["turn"] < 150.0
+    # and it flew: the turn's bank command was followed, the yaw damper moved the rudder
+    ts = a.timeseries
+    assert ts.phi.abs().max() > np.radians(10.0) and ts.yaw_damper_cmd.abs().max() > 1e-4
+
+
+def test_a_laws_parameters_changed_between_advances_reach_the_segment():
+    """The yaw damper's gain, read at every step in the interpreter, is read at every sample by a
+    segment: set between two advances it acts from the next step both ways."""
+    def triple(law):
+        law.gain *= 3.0
+
+    (a, _, _), (b, _, _) = _profile(True, 150.0, triple), _profile(False, 150.0, triple)
+    (c, _, _) = _profile(True, 150.0)
+    A, B, C = (x.timeseries.to_numpy() for x in (a, b, c))
+    assert np.array_equal(A, B, equal_nan=True)
+    first = a.timeseries.t.ge(75.0).to_numpy()     # (the instant of the change steps after it)
+    assert np.array_equal(A[~first], C[~first], equal_nan=True) and not np.array_equal(A[first], C[first])
+
+
 @pytest.mark.parametrize("case, why", [
     ("off", "native_loop is off"),
-    ("two laws", "more than one law"),
+    ("a law without a kernel beside one with", "Idle gives no compiled step"),
     ("sensors", "through sensors"),
-    ("step replaced", "no compiled segment"),
-    ("instance's step_vector", "no compiled segment"),
+    ("step replaced", "no compiled step"),
+    ("instance's step_vector", "no compiled step"),
 ])
 def test_runs_it_cannot_compile_say_why_and_run_interpreted(case, why):
     from afcs.laws.base import Law
@@ -183,7 +230,7 @@ def test_runs_it_cannot_compile_say_why_and_run_interpreted(case, why):
     if case == "off":
         sim.native_loop = False
         sim.add_law(CascadedPID(geo, ref))
-    elif case == "two laws":
+    elif case == "a law without a kernel beside one with":
         class Idle(Law):
             rate_hz = 50.0
             measures = ("x",)
@@ -271,27 +318,77 @@ def test_the_arrays_lay_out_each_kind_where_the_helpers_read_it():
     sim, geo = hover_simulation()
     sim.initialize()
     b = {n: sim._bind(n) for n in ("h", "phi", "x", "pwm1", "pwm2")}
-    io = native.Io(sim.fdm, 0.5, 0.25, 3,
-                   [(b["h"].node, b["h"].scale, b["h"].offset), (b["phi"].node, 1.0, 0.0)],
-                   [(b["pwm1"].node, b["pwm1"].scale, b["pwm1"].offset), (b["pwm2"].node, 1.0, 0.0)],
-                   [(b["h"].node, b["h"].scale, b["h"].offset, 5.0, math.inf)],
-                   [(b["x"].node, b["x"].scale, b["x"].offset), (b["h"].node, b["h"].scale, b["h"].offset)],
-                   4, 2, [(2, 0.0, 0.5)])
-    native.read_measures(io.ip, io.fp, io.meas)
-    assert list(io.meas) == [sim.get("h"), sim.get("phi")]
-    io.out[:] = [0.031, 0.032, 7.0, 8.0]
-    native.write_commands(io.ip, io.fp, io.out)
+    node = {n: (b[n].node, b[n].scale, b[n].offset) for n in b}
+    # two laws: the first reads h and phi (phi's conversion given as none) and writes pwm1 and pwm2,
+    # with two logs; the second reads x, writes nothing and logs one thing
+    io = native.Io(sim.fdm, 0.5, 0.25, [(3, [node["h"], (b["phi"].node, 1.0, 0.0)],
+                                         [node["pwm1"], (b["pwm2"].node, 1.0, 0.0)], 4), (2, [node["x"]], [], 1)],
+                   [(*node["h"], 5.0, math.inf)], [node["x"], node["h"]], [4, 2], [(2, 0.0, 0.5)])
+    native.read_measures(io.ip, io.fp, io.meas, 0)
+    assert list(io.meas) == [sim.get("h"), sim.get("phi"), 0.0]
+    native.read_measures(io.ip, io.fp, io.meas, 1)
+    assert list(io.meas) == [sim.get("h"), sim.get("phi"), sim.get("x")]
+    m, o = native.law_views(io.ip, io.meas, io.out, 1)
+    assert list(m) == [sim.get("x")] and len(o) == 1 and np.shares_memory(o, io.out)
+    io.out[:] = [0.031, 0.032, 7.0, 8.0, 9.0]
+    assert list(io.views[0]) == [0.031, 0.032, 7.0, 8.0] and list(io.views[1]) == [9.0]
+    native.write_commands(io.ip, io.fp, io.out, 0)
+    native.write_commands(io.ip, io.fp, io.out, 1)             # none: nothing written
     assert (sim.get("pwm1"), sim.get("pwm2")) == (0.031, 0.032)
-    assert native.law_due(io.ip, 6) and not native.law_due(io.ip, 7)
+    assert native.law_due(io.ip, 0, 6) and not native.law_due(io.ip, 0, 7)
+    assert native.law_due(io.ip, 1, 4) and not native.law_due(io.ip, 1, 3)
     assert native.instant(io.fp, 4) == 0.5 + 4 * 0.25
     quiet = native.sample(io.ip, io.fp, io.row, io.out, 1.25)
-    assert list(io.row) == [1.25, sim.get("x"), sim.get("h"), 7.0, 8.0]
+    # the recorded logs in the order given: the second law's, then the first's first
+    assert list(io.row) == [1.25, sim.get("x"), sim.get("h"), 9.0, 7.0]
     assert quiet is (0.0 < sim.get("h") < 0.5)
     # a scale of 1 and an offset of 0 are left out, as the interpreted loop leaves them out: -0.0 stays
     b["pwm2"].node.set_double_value(-0.0)
-    zero = native.Io(sim.fdm, 0.0, 0.25, 1, [(b["pwm2"].node, 1.0, 0.0)], [], [], [], 0, 0, [])
-    native.read_measures(zero.ip, zero.fp, zero.meas)
+    zero = native.Io(sim.fdm, 0.0, 0.25, [(1, [(b["pwm2"].node, 1.0, 0.0)], [], 0)], [], [], [], [])
+    native.read_measures(zero.ip, zero.fp, zero.meas, 0)
     assert math.copysign(1.0, zero.meas[0]) == math.copysign(1.0, sim.reader(["pwm2"])()[0]) == -1.0
+    with pytest.raises(ValueError, match="places among the laws' 1 outputs"):
+        native.Io(sim.fdm, 0.0, 0.25, [(1, [], [], 1)], [], [], [1], [])
     t = sim.fdm.get_sim_time()
     assert native.step_watched(io.ip, io.fp)          # h of about 1 m is outside (5, inf)
     assert sim.fdm.get_sim_time() == pytest.approx(t + sim.dt)
+
+
+def test_a_composed_segment_is_named_for_its_kernels_alone():
+    """The segment of the same kernels is the same file in every process (numba's cache of it is then
+    used again): its name holds no address; other kernels give another."""
+    import subprocess
+    import sys
+
+    src = ("from afcs.sim import native; from afcs.laws import transport_kernels as k; "
+           "from afcs.nav import kernels as n; "
+           "w = native.Wrap(n.on_navigation_pre, n.on_navigation_post, 10, k.autopilot_native); "
+           "print(native.compose(((k.yaw_damper_native, 2), (w, 14))).py_func.__module__)")
+    names = [subprocess.run([sys.executable, "-c", src], capture_output=True, text=True, check=True).stdout.strip()
+             for _ in range(2)]
+    assert names[0] == names[1] and names[0].startswith("afcs_native_segment_")
+    from afcs.laws import transport_kernels as k
+
+    other = native.compose(((k.yaw_damper_native, 2),)).py_func.__module__
+    assert other != names[0]
+    text = (native.segments_dir() / f"{names[0][len('afcs_native_'):]}.py").read_text()
+    assert "0x" not in text and "autopilot_native" in text and "on_navigation_pre" in text
+
+
+def test_a_kernel_not_at_a_modules_top_level_is_refused():
+    from afcs.jit import jit
+
+    @jit
+    def local(meas, out, t):
+        out[0] = meas[0]
+
+    with pytest.raises(TypeError, match="module's top level"):
+        native.compose(((local, 0),))
+    from afcs.laws import transport_kernels as k
+
+    with pytest.raises(TypeError, match="yaw_damper_native takes 2 state arrays, not 3"):
+        native.compose(((k.yaw_damper_native, 3),))
+    from afcs.nav import kernels as n
+
+    with pytest.raises(TypeError, match="on_navigation_pre takes 10 state arrays, not 9"):
+        native.compose(((native.Wrap(n.on_navigation_pre, n.on_navigation_post, 9, k.autopilot_native), 13),))

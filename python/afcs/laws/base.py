@@ -51,20 +51,24 @@ class Law:
     def reset(self, t0, measurements):
         """Prepare for a run starting at `t0` (s) from `measurements` (SI)."""
 
-    def native_step(self):
-        """The law's step as a compiled segment of the closed loop, or None (the default: none).
+    def native_step(self, steps=1):
+        """The law's step compiled, for the closed loop's compiled segments, or None (the default: none).
 
-        A law with a step on sequences (:func:`vector_step_of`) may return ``(segment, state)``:
-        `segment` a numba function ``segment(ip, fp, meas, out, row, k0, k1, flags, *state)`` that
-        takes the law's step and the sample at step `k0`, then steps JSBSim to `k1` and the law at
-        its period among them, as :mod:`afcs.sim.native` describes segments and
-        :func:`afcs.laws.kernels.cascaded_pid_segment` does with that module's helpers (the law
-        never sees JSBSim: those helpers read and write its signals); `state` the arrays it updates
-        in place, the same objects its ``step_vector`` uses, so that either path may take the next
-        step. Asked again at every sample (a law whose reference becomes one it cannot compile
-        returns None then). The Simulation uses it only while it would call the ``step_vector`` of
-        the class that defines it, neither replaced on the instance, without sensors
-        (docs/performance.md).
+        A law with a step on sequences (:func:`vector_step_of`) may return ``(kernel, state)``:
+        `kernel` a numba function at a module's top level, ``kernel(meas, out, t, *state)``, that does
+        what its ``step_vector`` does at `t` (s) with its measurements in `meas` (SI, :attr:`measures`
+        order, all of them: a law's :attr:`brief_measures` are for the interpreter), writing its
+        commands then its logs into `out`; `state` the arrays it updates in place, the same objects its
+        ``step_vector`` uses, so that either path may take the next step, and as many at every call.
+        The segment takes at most `steps` of the law's steps before the law is asked again (a law with
+        a reserve of draws makes it that deep). :func:`afcs.laws.kernels.cascaded_pid_native` is one; a
+        law flying another gives an :class:`afcs.sim.native.Wrap` of that one's. The Simulation
+        composes the kernels of a run's laws into one segment (:func:`afcs.sim.native.compose`) that
+        reads and writes the laws' signals and steps JSBSim (the law never sees JSBSim). Asked again
+        at every sample (a law whose reference becomes one it cannot compile returns None then, and
+        the instant is the interpreter's). The Simulation uses it only while it would call the
+        ``step_vector`` of the class that defines it, neither replaced on the instance, without
+        sensors (docs/performance.md).
         """
         return None
 

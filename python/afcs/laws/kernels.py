@@ -16,8 +16,6 @@ from __future__ import annotations
 import math
 
 from ..jit import jit
-from ..sim.native import (LAW, NOT_QUIET, SAMPLE, instant, law_due, native_jit, read_measures, sample, step_watched,
-                          write_commands)
 
 # Layout of the parameter vector of cascaded_pid (CascadedPID._params writes it).
 #: dt, then (kp, ki, kd, integral bound) for the north-east, down, attitude and yaw PIDs,
@@ -156,33 +154,14 @@ def cascaded_pid_waypoints(integral, par, times, points, t, x, y, z, vn, ve, vd,
     return u1, u2, u3, u4, xr, yr, zr, phi_c, theta_c
 
 
-@native_jit
-def cascaded_pid_segment(ip, fp, meas, out, row, k0, k1, flags, integral, par, times, points):
-    """JSBSim from step `k0` to `k1` with :func:`cascaded_pid_waypoints` at its period: a segment of
-    the closed loop as :mod:`afcs.sim.native` describes them (the arrays of its ``Io``; `out` gets the
-    law's 9 outputs)."""
-    k = k0
-    if flags & LAW and law_due(ip, k):
-        _cpid_native_step(ip, fp, meas, out, k, integral, par, times, points)
-    if flags & SAMPLE and not sample(ip, fp, row, out, instant(fp, k)):
-        return NOT_QUIET
-    while k < k1:
-        k += 1
-        if step_watched(ip, fp):
-            return k - k0
-        if k < k1 and law_due(ip, k):
-            _cpid_native_step(ip, fp, meas, out, k, integral, par, times, points)
-    return 0
-
-
-@native_jit
-def _cpid_native_step(ip, fp, meas, out, k, integral, par, times, points):
-    read_measures(ip, fp, meas)
-    res = cascaded_pid_waypoints(integral, par, times, points, instant(fp, k), meas[0], meas[1], meas[2],
-                                 meas[3], meas[4], meas[5], meas[6], meas[7], meas[8], meas[9], meas[10], meas[11])
+@jit
+def cascaded_pid_native(meas, out, t, integral, par, times, points):
+    """:func:`cascaded_pid_waypoints` as a law's kernel of a compiled segment (:mod:`afcs.sim.native`):
+    the 12 measurements of :class:`afcs.laws.CascadedPID` in `meas`, its 9 outputs into `out`."""
+    res = cascaded_pid_waypoints(integral, par, times, points, t, meas[0], meas[1], meas[2], meas[3], meas[4],
+                                 meas[5], meas[6], meas[7], meas[8], meas[9], meas[10], meas[11])
     for i in range(9):
         out[i] = res[i]
-    write_commands(ip, fp, out)
 
 
-__all__ = ["CPID_PARAMS", "cascaded_pid", "cascaded_pid_segment", "cascaded_pid_waypoints", "minimum_jerk"]
+__all__ = ["CPID_PARAMS", "cascaded_pid", "cascaded_pid_native", "cascaded_pid_waypoints", "minimum_jerk"]

@@ -221,9 +221,9 @@ def find_compiler():
 
 def cache_dir():
     """Where compiled stages are kept: ``$AFCS_CACHE`` or ``~/.cache/afcs``, then ``casadi/``."""
-    root = os.environ.get("AFCS_CACHE") or os.path.join(os.environ.get("XDG_CACHE_HOME") or
-                                                        os.path.expanduser("~/.cache"), "afcs")
-    return Path(root) / "casadi"
+    from ..cache import cache_root
+
+    return cache_root() / "casadi"
 
 
 def compile_functions(functions, name, flags=("-O1",)):

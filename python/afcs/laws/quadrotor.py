@@ -231,14 +231,14 @@ class CascadedPID(Law):
                                                         axr, ayr, azr, *v)
         return u1, u2, u3, u4, xr, yr, zr, phi_c, theta_c
 
-    def native_step(self):
-        """:meth:`step_vector` as a compiled segment, while the reference is a :class:`Waypoints`
-        (evaluated inside it): ``(afcs.laws.kernels.cascaded_pid_segment, its state arrays)``; None for
-        any other reference, whose call is Python's."""
+    def native_step(self, steps=1):
+        """:meth:`step_vector` compiled, while the reference is a :class:`Waypoints` (evaluated inside
+        it): ``(afcs.laws.kernels.cascaded_pid_native, its state arrays)``; None for any other
+        reference, whose call is Python's."""
         w = self._waypoints
         if w is None:
             return None
-        return _kernels().cascaded_pid_segment, (self._integral, self._par, w[0], w[1])
+        return _kernels().cascaded_pid_native, (self._integral, self._par, w[0], w[1])
 
 
 def thrust_and_attitude(accel, psi, gravity, max_tilt):

@@ -201,9 +201,11 @@ class AutopilotSettings:
 class YawDamper(Law):
     """Washed-out yaw rate to the series rudder: ``delta = k s tau/(tau s + 1) r``.
 
-    Left to the interpreter: its step is a few operations, which cost less there
-    (0.3 us a call) than a call into compiled code does (0.8 us, measured). The
-    gain, washout, limit and rate are read at every step.
+    Its interpreted step is a few operations, which cost less there (0.3 us a
+    call) than a call into compiled code does (0.8 us, measured); inside a
+    compiled segment it is :func:`afcs.laws.transport_kernels.yaw_damper_native`.
+    The gain, washout, limit and rate are read at every step (by a segment, at
+    every sample).
 
     Parameters
     ----------
@@ -222,11 +224,21 @@ class YawDamper(Law):
     commands = ("yaw_damper_cmd",)
 
     def __init__(self, gain=1.5, washout=3.0, limit=math.radians(6.0), rate_hz=40.0):
+        import numpy as np
+
         self.gain, self.washout, self.limit, self.rate_hz = gain, washout, limit, rate_hz
-        self._lp = 0.0
+        # the washout's low-pass (rad/s), and the parameters as the compiled step reads them
+        self._st, self._par = np.zeros(1), np.zeros(4)
 
     def reset(self, t0, measurements):
-        self._lp = measurements["r"]
+        self._st[0] = measurements["r"]
+
+    def native_step(self, steps=1):
+        """:meth:`step_vector` compiled: ``(afcs.laws.transport_kernels.yaw_damper_native, its arrays)``,
+        the gain, washout, limit and rate as they are now."""
+        p = self._par
+        p[0], p[1], p[2], p[3] = self.gain, self.washout, self.limit, self.rate_hz
+        return _kernels().yaw_damper_native, (self._st, p)
 
     def step(self, t, measurements):
         return {"yaw_damper_cmd": YawDamper.step_vector(self, t, (measurements["r"],))[0]}
@@ -235,8 +247,10 @@ class YawDamper(Law):
     def step_vector(self, t, v):
         """:meth:`step` on a sequence: the yaw rate (rad/s) in, the rudder command (rad) out, as a
         1-tuple. What a Simulation calls."""
-        r = v[0]
-        lp = self._lp = self._lp + (r - self._lp) * (1.0 / self.rate_hz) / self.washout
+        r, st = v[0], self._st
+        lp = float(st[0])
+        lp = lp + (r - lp) * (1.0 / self.rate_hz) / self.washout
+        st[0] = lp
         return (_clip(self.gain * (r - lp), -self.limit, self.limit),)
 
 
@@ -355,10 +369,10 @@ class ApproachGuidance:
         added in flight order, the order they were entered in.
         """
         st, first = self._state, self._first
-        for i, name in enumerate(PHASES):
-            t = float(st[first + i])
-            if not math.isnan(t):
-                self.events.setdefault(name, t)
+        # by entry time (those of one step in flight order): a compiled segment notes after many steps
+        entered = sorted((float(st[first + i]), i) for i in range(len(PHASES)) if not math.isnan(st[first + i]))
+        for t, i in entered:
+            self.events.setdefault(PHASES[i], t)
         self._noted = int(phase)
 
     def update(self, t, m, dt):
@@ -423,8 +437,11 @@ class Autopilot(Law):
 
     @property
     def events(self):
-        """Phase -> entry time, s."""
-        return self.guidance.events
+        """Phase -> entry time, s (the phases a compiled segment entered noted first)."""
+        g = self.guidance
+        if hasattr(g, "_state"):            # (after a reset; a phase left again inside a segment too)
+            g._note(g._value("phase"))
+        return g.events
 
     def reset(self, t0, m):
         import numpy as np
@@ -455,6 +472,11 @@ class Autopilot(Law):
         if res[6] != self.guidance._noted:               # a phase was entered: its time goes to events
             self.guidance._note(res[6])
         return res[:5] + (res[5],) * self._levers + res[6:]
+
+    def native_step(self, steps=1):
+        """:meth:`step_vector` compiled: ``(afcs.laws.transport_kernels.autopilot_native, its arrays)``
+        (:attr:`events` notes the phases it entered when read)."""
+        return _kernels().autopilot_native, self._arrays
 
 
 __all__ = ["ApproachGuidance", "ApproachPath", "ApproachPlan", "Autopilot", "AutopilotSettings", "PHASES", "YawDamper"]

@@ -255,8 +255,35 @@ def autopilot(gst, gpar, st, par, t, lat, lon, h, hdot, vcas, vground, vn, ve, t
             cross, loc, gs)
 
 
+@jit
+def autopilot_native(meas, out, t, gst, gpar, st, par):
+    """:func:`autopilot` as a law's kernel of a compiled segment (:mod:`afcs.sim.native`): the 14
+    measurements of :class:`afcs.laws.transport.Autopilot` in `meas`; into `out` its commands (the
+    throttle to each of the ``len(out) - 15`` levers) and its 10 logs, as its ``step_vector`` gives them."""
+    (elev, wheel, stab, flaps, gear, thr, phase, theta_cmd, phi_cmd, heading, height, speed, along, cross, loc,
+     gs) = autopilot(gst, gpar, st, par, t, meas[0], meas[1], meas[2], meas[3], meas[4], meas[5], meas[6], meas[7],
+                     meas[8], meas[9], meas[10], meas[11], meas[12], meas[13])
+    out[0], out[1], out[2], out[3], out[4] = elev, wheel, stab, flaps, gear
+    n = len(out) - 10
+    for i in range(5, n):
+        out[i] = thr
+    out[n], out[n + 1], out[n + 2], out[n + 3], out[n + 4] = phase, theta_cmd, phi_cmd, heading, height
+    out[n + 5], out[n + 6], out[n + 7], out[n + 8], out[n + 9] = speed, along, cross, loc, gs
+
+
+@jit
+def yaw_damper_native(meas, out, t, st, par):
+    """The step of :class:`afcs.laws.transport.YawDamper` as a law's kernel of a compiled segment: the yaw
+    rate (rad/s) in `meas`, the rudder command (rad) into `out`; `st` the washout's low-pass (rad/s),
+    `par` the gain, the washout's time constant (s), the authority (rad) and the rate (Hz)."""
+    r, lp = meas[0], st[0]
+    lp = lp + (r - lp) * (1.0 / par[3]) / par[1]
+    st[0] = lp
+    out[0] = _clip(par[0] * (r - lp), -par[2], par[2])
+
+
 __all__ = ["AUTOPILOT_PARAMS", "AUTOPILOT_STATE", "GUIDANCE_PARAMS", "GUIDANCE_STATE", "approach_guidance",
-           "autopilot", "ils_deviations"]
+           "autopilot", "autopilot_native", "ils_deviations", "yaw_damper_native"]
 
 
 def _load():

@@ -1094,6 +1094,72 @@ def onboard_read(buf, ints, z, queue, lat, lon, h_ell, h, north, east):
 
 
 @jit
+def navigator_step(meas, at, t, buf, ints, z, par, outages, logs):
+    """One step of the onboard chain inside a compiled segment of the closed loop (:mod:`afcs.sim.native`):
+    :func:`onboard_interval` on the truth at the places `at` of `meas` (the 16 of
+    :attr:`afcs.nav.onboard.Navigator.measures`), at the run's time ``t - par[0]`` (s), with no
+    satellite inside an outage (`outages`: rows of start and end, s, of a receiver's outages), and the
+    logs into `logs` (20) when it wrote them. A block of draws found used up is counted in ``par[1]``
+    (the navigator tops its blocks up before each segment, so that it never is); returns the code."""
+    tt = t - par[0]
+    limit = meas[at[15]]
+    for i in range(outages.shape[0]):
+        if outages[i, 0] <= tt and tt < outages[i, 1]:
+            limit = 0.0
+            break
+    code = onboard_interval(buf, ints, z, meas[at[6]], meas[at[7]], meas[at[8]], meas[at[9]], meas[at[10]],
+                            meas[at[11]], meas[at[12]], meas[at[13]], meas[at[14]], tt, limit, meas[at[0]], meas[at[1]],
+                            meas[at[2]], meas[at[3]], meas[at[4]], meas[at[5]], True)
+    if code < 0:
+        par[1] += 1.0
+    elif code & 4:
+        o = ints[_LOG]
+        for i in range(20):
+            logs[i] = buf[o + i]
+    return code
+
+
+@jit
+def navigator_native(meas, out, t, buf, ints, z, par, outages, at):
+    """:class:`afcs.nav.onboard.Navigator`'s step as a law's kernel of a compiled segment
+    (:func:`navigator_step`; its logs into `out`)."""
+    navigator_step(meas, at, t, buf, ints, z, par, outages, out)
+
+
+@jit
+def on_navigation_pre(meas, out, t, lmeas, lout, buf, ints, z, par, outages, at, src, wi):
+    """:class:`afcs.nav.onboard.OnNavigation`'s step in a compiled segment, before its law's: the
+    navigator's step (:func:`navigator_step`; `at` its 16 measurements' places in `meas`, then the truth's
+    height above ground and north and east, -1 for those not measured), its logs into `out` after the
+    law's ``wi[3]`` outputs; then, when the law is due (every ``wi[0]`` steps, or it has not stepped:
+    ``wi[2]`` 0), the law's measurements into `lmeas`: the solution's :data:`NAV_REPLACES` ``-1 - src[i]``
+    where ``src[i] < 0``, else ``meas[src[i]]``. ``wi[1]`` counts the steps. Returns whether the law is
+    due."""
+    n = wi[3]
+    navigator_step(meas, at, t, buf, ints, z, par, outages, out[n:])
+    due = wi[1] % wi[0] == 0 or wi[2] == 0
+    wi[1] += 1
+    if not due:
+        return False
+    north = meas[at[17]] if at[17] >= 0 else 0.0
+    east = meas[at[18]] if at[18] >= 0 else 0.0
+    sol = _packed_measures(buf, ints, meas[at[6]], meas[at[7]], meas[at[8]], meas[at[16]], north, east)
+    for i in range(len(src)):
+        j = src[i]
+        lmeas[i] = sol[-1 - j] if j < 0 else meas[j]
+    return True
+
+
+@jit
+def on_navigation_post(meas, out, t, lmeas, lout, buf, ints, z, par, outages, at, src, wi):
+    """After the law's step (:func:`on_navigation_pre`): its outputs `lout` into the first ``wi[3]`` of
+    `out`, and ``wi[2]`` set (it has stepped)."""
+    for i in range(wi[3]):
+        out[i] = lout[i]
+    wi[2] = 1
+
+
+@jit
 def onboard_log_packed(buf, ints):
     """:func:`onboard_log` on the packed state against the truth stored at the last log step; the fix
     mark and NIS (the logs' last two, kept in ``scal[3:5]`` from the fixes since the last log) start again

@@ -313,7 +313,7 @@ class Navigator(Law):
                 if not 0.0 <= a < b <= duration:
                     raise ParameterError(f"GNSS outage ({a:g}, {b:g}) s: outside the run (0-{duration:g} s)")
         self._ekf = self._imu = self._stats = self._owners = None
-        self._queue, self._fast = [], False
+        self._queue, self._fast, self._native = [], False, False
 
     @property
     def ekf(self):
@@ -379,6 +379,13 @@ class Navigator(Law):
         self._fast = type(self._ekf) is LooseEKF
         self._queue, self._due = [], 1
         self._own_reader = None
+        # a compiled segment's: the run's start and the draws found used up (navigator_step), the outages
+        # that take the satellites away, the places of the measurements (all in order)
+        self._native = False
+        self._npar = np.array([float(t0), 0.0])
+        self._outages = np.array(s.outages, dtype=float).reshape(-1, 2) if s.outages and self.gnss is not None \
+            else np.zeros((0, 2))
+        self._at = np.arange(len(self.measures), dtype=np.int64)
         if self._fast:
             self._pack()
 
@@ -489,8 +496,62 @@ class Navigator(Law):
             self._out, self._out_of = dict(zip(NAV_LOGS, out)), out
         return self._out
 
+    def native_step(self, steps=1):
+        """The step compiled (:func:`afcs.nav.kernels.navigator_native`), for a LooseEKF's chain without a
+        delayed receiver and after the run's first step; else None. The intervals queued are run first,
+        and the blocks of draws topped up for `steps` steps: the same draws in the same order as the
+        interpreter's blocks, drawn sooner."""
+        state = self._enter_native(steps)
+        return None if state is None else (kernels.navigator_native, (*state, self._at))
+
+    def _enter_native(self, steps):
+        """The packed state's arrays for a compiled segment of up to `steps` steps, or None where there
+        is none (:meth:`native_step`)."""
+        if not self._fast or self._latent or self._k < 1:
+            return None
+        if not self._native:
+            self.flush()
+        ints = self._ints
+        left = self._z.shape[0] - ints[kernels.PK_Z]
+        if left < steps:
+            # the rows left, then whole blocks, as the interpreter would draw them when they ran out
+            blocks = [self._z[ints[kernels.PK_Z]:]]
+            blocks += [self._imu.block() for _ in range(-(-(steps - left) // self._imu.BLOCK))]
+            self._z = np.concatenate(blocks)
+            ints[kernels.PK_Z] = 0
+        rows = int(ints[kernels.PK_GROWS])
+        if rows and self._every:
+            fixes = steps // self._every + 1
+            if fixes > rows:
+                return None             # more fixes than a block between two samples: the interpreter's
+            at = int(ints[kernels.PK_GZ])
+            if rows - at < fixes:
+                # the rows left moved first, then the receiver's next draws after them, in place
+                gz = self._gz
+                kept = rows - at
+                gz[:kept] = gz[at:].copy()
+                self.gnss.rng.standard_normal(out=gz[kept:])
+                ints[kernels.PK_GZ] = 0
+        # (the first interpreted step after segments reads all its measurements: it may owe something)
+        self._native, self.brief = True, False
+        return self._buf, ints, self._z, self._npar, self._outages
+
+    def _sync(self):
+        """After compiled segments: the step count, the next step owing something, the logs, from the
+        packed state the segments left (:meth:`native_step`)."""
+        self._native = False
+        if self._npar[1]:
+            raise AfcsError(f"the navigator's draws ran out {int(self._npar[1])} times inside compiled segments")
+        ints = self._ints
+        self._k = int(ints[kernels.PK_K])
+        self._due = int(kernels.next_due(ints))
+        self.brief = self._k + 1 < self._due
+        self._outv = tuple(self._logv.tolist())
+
     @vector_step_of(step)
     def step_vector(self, t, v):
+        if self._native:
+            self._sync()
         if not self._fast:
             return self._owed(t - self.t0, v, self._interval(v))
         # the compiled chain: the truth's rate and force queued, the intervals run when the step owes
@@ -538,6 +599,8 @@ class Navigator(Law):
         """What a law flying on the solution reads instead of the truth, at the last step
         (:func:`afcs.nav.kernels.solution_measures`, :data:`NAV_REPLACES` order), with the queued
         intervals run in the same compiled call."""
+        if self._native:
+            self._sync()
         if self._fast and self._queue:
             queue = np.array(self._queue)
             self._queue = []
@@ -590,7 +653,7 @@ class Navigator(Law):
         sats = f"satellites(tt, {mine[15]})" if self.s.outages and self.gnss is not None else mine[15]
         src = "\n".join((
             "def read(t, v):",
-            "    if nav._queue or nav._k < 1:",
+            "    if nav._native or nav._queue or nav._k < 1:",
             "        return None",
             "    tt = t - nav.t0",
             f"    code, due, out = kernel(nav._buf, nav._ints, nav._z, {', '.join(mine[6:15])}, tt, {sats}, "
@@ -657,7 +720,10 @@ class Navigator(Law):
     def flush(self):
         """Run the intervals queued since the last step that owed something: the INS, its covariance, the IMU
         and the compensated sensors up to the last step. What reads them calls it (:attr:`ekf`,
-        :attr:`imu`, :attr:`rates`, :attr:`specific_force`, :class:`OnNavigation`)."""
+        :attr:`imu`, :attr:`rates`, :attr:`specific_force`, :class:`OnNavigation`); after compiled
+        segments, it takes up their state."""
+        if self._native:
+            self._sync()
         if self._queue:
             self._run_queue()
 
@@ -745,6 +811,7 @@ class OnNavigation(Law):
 
     def __init__(self, law, navigator):
         self.law, self.nav = law, navigator
+        self._native = False
         ratio = navigator.rate_hz / law.rate_hz
         if abs(ratio - round(ratio)) > 1e-9 or ratio < 1:
             raise ParameterError(f"law {type(law).__name__} at {law.rate_hz:g} Hz: not a whole divisor of the "
@@ -791,15 +858,16 @@ class OnNavigation(Law):
 
     def __getstate__(self):
         state = dict(self.__dict__)
-        for name in ("_nav_values", "_truth_values", "_law_values", "_read", "_pick_outputs"):
+        for name in ("_nav_values", "_truth_values", "_law_values", "_read", "_pick_outputs", "_wrap"):
             state.pop(name, None)
         return state
 
     def __setstate__(self, state):
         self.__dict__.update(state)
         self._generate()
-        if "_k" in state:           # reset before: its reader for the run it is in
+        if "_k" in state:           # reset before: its reader and its compiled step's Wrap for the run
             self._read = self._reader()
+            self._wrap = self._native_wrap()
 
     def _reader(self):
         """The navigator's step and read in one call on this wrapper's measurements, for a law at the
@@ -811,6 +879,38 @@ class OnNavigation(Law):
     @property
     def events(self):
         return self.law.events
+
+    def native_step(self, steps=1):
+        """The navigator's step and the law's compiled in one (an :class:`afcs.sim.native.Wrap` of
+        :func:`afcs.nav.kernels.on_navigation_pre` and ``on_navigation_post`` around the law's kernel),
+        where both have one (:meth:`Navigator.native_step`, the law's ``native_step`` standing for the
+        step this wrapper calls: :func:`afcs.sim.simulation.native_refusal`); else None."""
+        if self._wrap is None:
+            return None
+        nav = self.nav._enter_native(steps)
+        inner = nav and self.law.native_step(steps // self.every + 1)
+        if not inner:
+            return None
+        if not self._native:        # (from the interpreter's state; after a segment, the segment's is ahead)
+            wi, lout = self._wi, self._lout
+            wi[1], wi[2] = self._k, self._last is not None
+            if self._last is not None:
+                lout[:] = self._last
+            self._native, self.brief = True, False
+        wrap = self._wrap
+        if wrap.inner is not inner[0]:
+            wrap = self._wrap = type(wrap)(wrap.pre, wrap.post, wrap.arity, inner[0])
+        return wrap, (self._lmeas, self._lout, *nav, self._native_at, self._src, self._wi, *inner[1])
+
+    def _sync(self):
+        """After compiled segments: the step count and the law's last outputs they left (and the
+        navigator's: :meth:`Navigator.flush`)."""
+        self._native = False
+        self.nav.flush()
+        self._k = int(self._wi[1])
+        self._last = tuple(self._lout.tolist()) if self._wi[2] else None
+        if self.brief_measures:
+            self.brief = self._k % self.every != 0 and self.nav.brief
 
     def _substitute(self, m):
         """The law's measurements (a dict) from the solution and the measurements `m`."""
@@ -828,8 +928,31 @@ class OnNavigation(Law):
         self._k = 0
         self._last = None
         self.brief = False
+        # a compiled segment's (native_step): the law's measurements and outputs; the places of the
+        # navigator's measurements, then of the truth's h, x and y (-1: not measured), in this wrapper's;
+        # where each of the law's comes from (-1 - j: the solution's j-th of NAV_REPLACES); the period,
+        # the step count, whether the law has stepped, its outputs' count
+        self._native = False
+        replaced = {n: j for j, n in enumerate(NAV_REPLACES)}
+        self._lmeas, self._lout = np.zeros(len(self.law.measures)), np.zeros(len(self._outputs))
+        self._native_at = np.array([self._at.get(n, -1) for n in (*self.nav.measures, "h", "x", "y")], dtype=np.int64)
+        self._src = np.array([-1 - replaced[n] if n in replaced else self._at[n] for n in self.law.measures],
+                             dtype=np.int64)
+        self._wi = np.array([self.every, 0, 0, len(self._outputs)], dtype=np.int64)
+        self._wrap = self._native_wrap()
         self.law.reset(t0, {**{n: m[n] for n in law_reset_measures(self.law) if n in m},
                             **self._substitute(m)})
+
+    def _native_wrap(self):
+        """The Wrap of the navigator's step around the law's kernel (its inner one set at the first
+        :meth:`native_step`), or None where the law's native_step does not stand for its step (decided
+        at the reset, where the Simulation decides its own laws') or the navigator's chain has none."""
+        from ..sim.native import Wrap
+        from ..sim.simulation import native_refusal
+
+        if not self._law_vector or not self.nav._fast or native_refusal(self.law):
+            return None
+        return Wrap(kernels.on_navigation_pre, kernels.on_navigation_post, 10, None)
 
     def step(self, t, m):
         return dict(zip(self.commands + self.logs, self.step_vector(t, [m[n] for n in self.measures])))
@@ -838,6 +961,8 @@ class OnNavigation(Law):
     def step_vector(self, t, v):
         """:meth:`step` on a sequence: the measurements in :attr:`measures` order in, the law's commands and
         logs then the navigator's logs out."""
+        if self._native:
+            self._sync()
         if self.every == 1:
             r = self._read and self._read(t, v)
             if r:

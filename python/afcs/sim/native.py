@@ -13,25 +13,27 @@ the same bit for bit: the same JSBSim calls in the same order, the same law
 kernel, the same unit conversions (a scale of 1 and an offset of 0 left out
 as the interpreted loop leaves them out).
 
-What a law offers for it is :meth:`afcs.laws.base.Law.native_step`: a
-compiled segment and the arrays of its state. Every segment
-``segment(ip, fp, meas, out, row, k0, k1, flags, *state)`` does the same
-(:func:`no_law_segment` is the one without a law; numba caches a function
-only if it names the law's kernel itself, so each law writes its own, from
-the helpers here):
+What a law offers for it is :meth:`afcs.laws.base.Law.native_step`: its
+step compiled, a kernel ``kernel(meas, out, t, *state)``, and the arrays of
+its state. :func:`compose` writes the segment of a run's kernels, in the
+order the laws step, as a module of its own (numba caches a function only
+if it names the functions it calls itself, so the segment of each set of
+kernels is a source file, under :func:`segments_dir`). Every segment
+``segment(ip, fp, meas, out, row, k0, k1, flags, *states)`` does the same:
 
-* at JSBSim step `k0`, the law's step if `flags` has :data:`LAW` and it is
-  due (:func:`law_due`; :func:`read_measures`, :func:`instant`, the law's
-  kernel, :func:`write_commands`), then the sample into `row` if `flags` has
-  :data:`SAMPLE` (:func:`sample`), returning :data:`NOT_QUIET` at once, no
-  step done, when a condition might fire on it;
-* then JSBSim's steps up to `k1` (:func:`step_watched`) and the law's steps
+* at JSBSim step `k0`, if `flags` has :data:`LAW`, each law's step that is
+  due (:func:`law_due`; :func:`read_measures`, :func:`law_views`, the law's
+  kernel at :func:`instant`, :func:`write_commands`), then the sample into
+  `row` if `flags` has :data:`SAMPLE` (:func:`sample`), returning
+  :data:`NOT_QUIET` at once, no step done, when a condition might fire on
+  it;
+* then JSBSim's steps up to `k1` (:func:`step_watched`) and the laws' steps
   strictly between (the caller takes `k1`: its events come first);
 * it returns 0 when `k1` is reached, else the number of steps done when a
   watched signal left its envelope.
 
-A run whose law offers none, whose law measures through sensors, or that
-has several laws runs the interpreted loop.
+A run with a law that offers none, or that measures through sensors, runs
+the interpreted loop.
 
 The C++ objects are found inside the Python bindings' objects at offsets
 checked when a run starts (:func:`exec_pointer`, :func:`node_pointer`): the
@@ -57,6 +59,7 @@ import ctypes
 import functools
 import math
 import os
+import sys
 
 import numba
 import numpy as np
@@ -78,12 +81,16 @@ _SYMBOLS = {"run": "_ZN6JSBSim9FGFDMExec3RunEv",
 _EXEC_SIZE, _EXEC_BASE, _EXEC_THIS, _EXEC_CACHE = 40, 16, 24, 32
 _NODE_SIZE, _NODE_VTAB, _NODE_THIS = 32, 16, 24
 
-# layout of a segment's integer array: the entry points, the executive, the law's period in JSBSim
-# steps, the counts of the nodes measured, commanded, watched and recorded, of the sample's tests
-# and of the law's logs, where each kind starts in this array and in the real one; then the nodes
-# and the columns the sample's tests read
-(RUN, GET, SET, EXEC, DIV, N_MEAS, N_CMD, N_WATCH, N_REC, N_TEST, N_LOG,
- P_MEAS, P_CMD, P_WATCH, P_REC, P_TEST, F_MEAS, F_CMD, F_WATCH, F_REC, F_TEST, HEAD) = range(22)
+# layout of a segment's integer array: the entry points, the executive, the counts of the laws, of the
+# nodes watched and recorded, of the sample's tests and of the logs recorded, where each kind starts in
+# this array and in the real one; then a row of LAW_ROW for each law (_L_*), the nodes, the columns the
+# sample's tests read and the places of the recorded logs among the laws' outputs
+(RUN, GET, SET, EXEC, N_LAW, N_WATCH, N_REC, N_TEST, N_LOG, P_LAWS, P_WATCH, P_REC, P_TEST, P_LOG,
+ F_WATCH, F_REC, F_TEST, HEAD) = range(18)
+# a law's row: its period in JSBSim steps, the counts of the nodes it measures and commands, where its
+# measurements lie in `meas` and its outputs in `out`, and where its nodes and their conversions start
+(_L_DIV, _L_N_MEAS, _L_N_CMD, _L_MEAS, _L_OUT, _L_OUT_END, _L_P_MEAS, _L_P_CMD, _L_F_MEAS, _L_F_CMD,
+ LAW_ROW) = range(11)
 
 #: AFCS_NATIVE_LOOP's values: what turns compiled segments on, what turns them off.
 SWITCH_ON, SWITCH_OFF = ("1", "true", "yes", "on"), ("0", "false", "no", "off")
@@ -241,9 +248,14 @@ NOT_QUIET = -1
 
 
 @native_jit
-def law_due(ip, k):
-    """Whether the law steps at JSBSim step `k` (a multiple of its period)."""
-    return k % ip[DIV] == 0
+def _row(ip, j):
+    return ip[P_LAWS] + j * LAW_ROW
+
+
+@native_jit
+def law_due(ip, j, k):
+    """Whether law `j` steps at JSBSim step `k` (a multiple of its period)."""
+    return k % ip[_row(ip, j) + _L_DIV] == 0
 
 
 @native_jit
@@ -264,19 +276,29 @@ def _si(v, s, o):
 
 
 @native_jit
-def read_measures(ip, fp, meas):
-    """Read the law's measurements into `meas`, SI (:func:`_si`)."""
-    n, get, p, f = ip[N_MEAS], ip[GET], ip[P_MEAS], ip[F_MEAS]
-    for i in range(n):
-        meas[i] = _si(_call_get(get, ip[p + i]), fp[f + i], fp[f + n + i])
+def law_views(ip, meas, out, j):
+    """Law `j`'s measurements and outputs (commands then logs): views of `meas` and `out`."""
+    r = _row(ip, j)
+    a = ip[r + _L_MEAS]
+    return meas[a:a + ip[r + _L_N_MEAS]], out[ip[r + _L_OUT]:ip[r + _L_OUT_END]]
 
 
 @native_jit
-def write_commands(ip, fp, out):
-    """Write the law's first ``N_CMD`` outputs to their nodes: ``(value - offset) / scale``."""
-    c, put, p, f = ip[N_CMD], ip[SET], ip[P_CMD], ip[F_CMD]
+def read_measures(ip, fp, meas, j):
+    """Read law `j`'s measurements into its part of `meas`, SI (:func:`_si`)."""
+    r = _row(ip, j)
+    n, get, a, p, f = ip[r + _L_N_MEAS], ip[GET], ip[r + _L_MEAS], ip[r + _L_P_MEAS], ip[r + _L_F_MEAS]
+    for i in range(n):
+        meas[a + i] = _si(_call_get(get, ip[p + i]), fp[f + i], fp[f + n + i])
+
+
+@native_jit
+def write_commands(ip, fp, out, j):
+    """Write law `j`'s commands (the first of its outputs) to their nodes: ``(value - offset) / scale``."""
+    r = _row(ip, j)
+    c, put, a, p, f = ip[r + _L_N_CMD], ip[SET], ip[r + _L_OUT], ip[r + _L_P_CMD], ip[r + _L_F_CMD]
     for i in range(c):
-        v = out[i]
+        v = out[a + i]
         s, o = fp[f + i], fp[f + c + i]
         if o != 0.0:
             v = v - o
@@ -299,16 +321,16 @@ def step_watched(ip, fp):
 
 @native_jit
 def sample(ip, fp, row, out, t):
-    """The recorder's row at `t` (s) into `row`: the time, the recorded signals, the law's logs (its
-    outputs after the commands); returns whether every signal the sample's tests read lies inside its
-    open interval (no condition with a sample envelope can fire on it)."""
+    """The recorder's row at `t` (s) into `row`: the time, the recorded signals, the laws' logs recorded
+    (from their outputs after the commands); returns whether every signal the sample's tests read lies
+    inside its open interval (no condition with a sample envelope can fire on it)."""
     n, get, p, f = ip[N_REC], ip[GET], ip[P_REC], ip[F_REC]
     row[0] = t
     for i in range(n):
         row[1 + i] = _si(_call_get(get, ip[p + i]), fp[f + i], fp[f + n + i])
-    c = ip[N_CMD]
+    p = ip[P_LOG]
     for i in range(ip[N_LOG]):
-        row[1 + n + i] = out[c + i]
+        row[1 + n + i] = out[ip[p + i]]
     m, p, f = ip[N_TEST], ip[P_TEST], ip[F_TEST]
     for i in range(m):
         v = row[ip[p + i]]
@@ -317,50 +339,39 @@ def sample(ip, fp, row, out, t):
     return True
 
 
-@native_jit
-def no_law_segment(ip, fp, meas, out, row, k0, k1, flags):
-    """JSBSim from step `k0` to `k1` with no law (`meas` and `out` unused), as every segment (module
-    docstring)."""
-    if flags & SAMPLE and not sample(ip, fp, row, out, instant(fp, k0)):
-        return NOT_QUIET
-    k = k0
-    while k < k1:
-        k += 1
-        if step_watched(ip, fp):
-            return k - k0
-    return 0
-
-
 class Io:
-    """The arrays a run's segments read: the nodes and their conversions, the watch, the recorder, the
-    sample's tests, and the law's buffers.
+    """The arrays a run's segments read: the laws' nodes and their conversions, the watch, the recorder,
+    the sample's tests, and the laws' buffers.
 
     Parameters
     ----------
     fdm : jsbsim.FGFDMExec
     t0, dt : float
         The run's first instant and JSBSim's step, s.
-    div : int
-        The law's period in JSBSim steps (1 without a law).
-    meas, cmds : sequence
-        ``(node, scale, offset)`` of the signals the law reads and writes.
+    laws : sequence
+        ``(div, meas, cmds, n_out)`` of each law, in the order they step: its period in JSBSim steps, the
+        ``(node, scale, offset)`` of the signals it reads and of those it writes, and its outputs'
+        count (commands, then logs).
     watch : sequence
         ``(node, scale, offset, low, high)``: the signals watched after every step.
     record : sequence
         ``(node, scale, offset)``: the recorder's columns after the time.
-    n_out : int
-        The law's outputs, commands then logs.
-    n_log : int
-        Its logs, recorded after the signals.
+    logs : sequence of int
+        The recorded logs' places among the laws' outputs laid end to end (`out`), recorded after the
+        signals.
     tests : sequence
         ``(column, low, high)``: the open intervals of the sample's columns (the time is column 0).
 
     Attributes
     ----------
     ip, fp : numpy.ndarray
-        The integer and real arrays (layout: the module's ``RUN`` ... ``HEAD``).
+        The integer and real arrays (layout: the module's ``RUN`` ... ``HEAD``, then a row of the
+        laws' for each).
     meas, out, row : numpy.ndarray
-        The law's measurements, its outputs (NaN before its first step), the last sample.
+        The laws' measurements and their outputs laid end to end (the outputs NaN before a first
+        step), the last sample.
+    views : list of numpy.ndarray
+        Each law's outputs, a view of `out`.
 
     Raises
     ------
@@ -368,33 +379,254 @@ class Io:
         If compiled segments are unavailable or a binding object is not of the layout checked.
     """
 
-    def __init__(self, fdm, t0, dt, div, meas, cmds, watch, record, n_out, n_log, tests):
+    def __init__(self, fdm, t0, dt, laws, watch, record, logs, tests):
         run, get, put = entry_points()
-        kinds = (meas, cmds, watch, record)
-        nodes = [item[0] for kind in kinds for item in kind]
+        groups = [g for _, meas, cmds, _ in laws for g in (meas, cmds)] + [watch, record]
+        nodes = [item[0] for g in groups for item in g]
         ref = nodes[0] if nodes else None
         ptrs = [node_pointer(n, ref) for n in nodes]
-        head = [run, get, put, exec_pointer(fdm), int(div)] + [len(k) for k in kinds] + [len(tests), int(n_log)]
         real = [float(t0), float(dt)]
-        p_at, f_at = [], []
-        at = HEAD
-        for kind in kinds:
+        at, p_at, f_at = 0, [], []
+        for g in groups:
             p_at.append(at)
-            at += len(kind)
+            at += len(g)
             f_at.append(len(real))
-            for j in range(1, len(kind[0]) if kind else 1):
-                real += [float(item[j]) for item in kind]
-        p_at.append(at)
+            for j in range(1, len(g[0]) if g else 1):
+                real += [float(item[j]) for item in g]
         f_at.append(len(real))
         real += [float(lo) for _, lo, _ in tests] + [float(hi) for _, _, hi in tests]
-        self.ip = np.array(head + p_at + f_at + ptrs + [int(c) for c, _, _ in tests], dtype=np.int64)
-        assert len(head + p_at + f_at) == HEAD
+        n_law, rows, m_at, o_at = len(laws), [], 0, 0
+        start = HEAD + n_law * LAW_ROW         # the nodes, after the header and the laws' rows
+        for j, (div, meas, cmds, n_out) in enumerate(laws):
+            if int(div) < 1 or n_out < len(cmds):
+                raise ValueError(f"law {j}: a period of {div} steps, {n_out} outputs for {len(cmds)} commands")
+            rows += [int(div), len(meas), len(cmds), m_at, o_at, o_at + int(n_out),
+                     start + p_at[2 * j], start + p_at[2 * j + 1], f_at[2 * j], f_at[2 * j + 1]]
+            m_at, o_at = m_at + len(meas), o_at + int(n_out)
+        if any(not 0 <= i < o_at for i in logs):
+            raise ValueError(f"recorded logs {list(logs)}: places among the laws' {o_at} outputs")
+        tail = start + len(ptrs)
+        head = [run, get, put, exec_pointer(fdm), n_law, len(watch), len(record), len(tests), len(logs),
+                HEAD, start + p_at[-2], start + p_at[-1], tail, tail + len(tests), f_at[-3], f_at[-2], f_at[-1]]
+        assert len(head) == HEAD
+        self.ip = np.array(head + rows + ptrs + [int(c) for c, _, _ in tests] + [int(i) for i in logs],
+                           dtype=np.int64)
         self.fp = np.array(real, dtype=float)
-        self.meas = np.zeros(len(meas))
-        self.out = np.full(n_out, math.nan)
-        self.row = np.zeros(1 + len(record) + int(n_log))
+        self.meas = np.zeros(m_at)
+        self.out = np.full(o_at, math.nan)
+        self.views = [self.out[r[_L_OUT]:r[_L_OUT_END]] for r in (rows[i:i + LAW_ROW] for i in
+                                                                  range(0, len(rows), LAW_ROW))]
+        self.row = np.zeros(1 + len(record) + len(logs))
 
 
-__all__ = ["Io", "LAYOUT_RELEASES", "entry_points", "exec_pointer", "instant", "law_due", "native_jit",
-           "node_pointer", "node_value", "no_law_segment", "read_measures", "sample", "step_watched", "unavailable",
-           "write_commands", "LAW", "NOT_QUIET", "SAMPLE"]
+# a composed segment's module: the laws' kernels taken by name, each law's step (law_views,
+# read_measures, the kernel, write_commands) at its period, the sample, and JSBSim's steps to k1
+_SEGMENT_SOURCE = '''"""The closed loop's compiled segment for the laws' kernels {names}: generated by afcs.sim.native
+(compose), kept for numba's cache of it. Not to be edited: a changed source gives another file."""
+
+from afcs.sim.native import (LAW, NOT_QUIET, SAMPLE, instant, law_due, law_views, native_jit, read_measures,
+                             sample, step_watched, write_commands)
+{imports}
+
+
+@native_jit
+def laws(ip, fp, meas, out, k{states}):
+    t = instant(fp, k)
+{steps}
+
+
+@native_jit
+def segment(ip, fp, meas, out, row, k0, k1, flags{states}):
+    k = k0
+    if flags & LAW:
+        laws(ip, fp, meas, out, k{states})
+    if flags & SAMPLE and not sample(ip, fp, row, out, instant(fp, k)):
+        return NOT_QUIET
+    while k < k1:
+        k += 1
+        if step_watched(ip, fp):
+            return k - k0
+        if k < k1:
+            laws(ip, fp, meas, out, k{states})
+    return 0
+'''
+
+
+class Wrap:
+    """A law's kernel that wraps another law's (:meth:`afcs.laws.base.Law.native_step`): a law flying
+    another on values of its own making (:class:`afcs.nav.onboard.OnNavigation`).
+
+    Its state is ``(inner_meas, inner_out, *rest)`` (`arity` arrays in all), then the inner kernel's.
+    A segment calls ``pre(meas, out, t, *state)``; when it returns True, the inner kernel on
+    ``(inner_meas, inner_out, t, *inner_state)`` and then ``post(meas, out, t, *state)``.
+
+    Parameters
+    ----------
+    pre, post : numba dispatcher
+        Module-level numba functions.
+    arity : int
+        The count of the wrapper's own state arrays (2 at least).
+    inner : numba dispatcher or Wrap
+        The inner law's kernel.
+    """
+
+    __slots__ = ("pre", "post", "arity", "inner", "_hash")
+
+    def __init__(self, pre, post, arity, inner):
+        if int(arity) < 2:
+            raise ValueError(f"a wrapping kernel's state holds the inner law's measurements and outputs: "
+                             f"arity {arity} < 2")
+        self.pre, self.post, self.arity, self.inner = pre, post, int(arity), inner
+        self._hash = hash(self._key())          # asked at every sample (compose's cache)
+
+    def _key(self):
+        return (self.pre, self.post, self.arity, self.inner)
+
+    def __eq__(self, other):
+        return isinstance(other, Wrap) and self._key() == other._key()
+
+    def __hash__(self):
+        return self._hash
+
+    def __repr__(self):
+        inner = repr(self.inner) if isinstance(self.inner, Wrap) else _name(self.inner)
+        return f"Wrap({_name(self.pre)}, {_name(self.post)}, {self.arity}, {inner})"
+
+
+def _name(kernel):
+    fn = kernel.py_func
+    return f"{fn.__module__}.{fn.__qualname__}"
+
+
+def _module_of(kernel):
+    """The module giving `kernel` by its name (a numba function at a module's top level)."""
+    import importlib
+
+    fn = getattr(kernel, "py_func", None)
+    mod, name = getattr(fn, "__module__", None), getattr(fn, "__qualname__", "")
+    if fn is None or not mod or "." in name or "<" in name or \
+            getattr(importlib.import_module(mod), name, None) is not kernel:
+        raise TypeError(f"a law's native kernel must be a numba function at a module's top level, got {kernel!r}")
+    return importlib.import_module(mod)
+
+
+def _sources(module):
+    """The sources a kernel of `module` compiles: its own and those of the project's modules whose
+    functions or modules it names (numba's cache of a caller does not follow its callees' files)."""
+    import inspect
+    import types as pytypes
+
+    found = {module.__name__: module}
+    for value in vars(module).values():
+        owner = value if isinstance(value, pytypes.ModuleType) else inspect.getmodule(getattr(value, "py_func", value))
+        if owner is not None and owner.__name__.startswith("afcs.") and hasattr(owner, "__file__"):
+            found.setdefault(owner.__name__, owner)
+    return [inspect.getsource(found[n]) for n in sorted(found)]
+
+
+def _takes(kernel, arity):
+    """Refuse a kernel whose function does not take ``(meas, out, t)`` and `arity` state arrays."""
+    import inspect
+
+    n = len(inspect.signature(kernel.py_func).parameters) - 3
+    if n != arity:
+        raise TypeError(f"kernel {_name(kernel)} takes {n} state arrays, not {arity}")
+
+
+def _emit(kernel, arity, meas, out, states, at, imports, sources):
+    """The lines calling `kernel` (a law's, or a :class:`Wrap`) on `meas`, `out` and the state names from
+    `at` on: ``(lines, the names' next place)``."""
+    if isinstance(kernel, Wrap):
+        for fn in (kernel.pre, kernel.post):
+            mod = _module_of(fn)
+            _takes(fn, kernel.arity)
+            imports.append(f"from {mod.__name__} import {fn.py_func.__qualname__} as _k{len(imports)}")
+            sources.update(_sources(mod))
+        pre, post = (imports[-2].rsplit(" ", 1)[1], imports[-1].rsplit(" ", 1)[1])
+        own = states[at:at + kernel.arity]
+        args = ", ".join([meas, out, "t", *own])
+        inner, end = _emit(kernel.inner, arity - kernel.arity, own[0], own[1], states, at + kernel.arity, imports,
+                           sources)
+        return [f"if {pre}({args}):", *("    " + line for line in inner), f"    {post}({args})"], end
+    mod = _module_of(kernel)
+    _takes(kernel, arity)
+    imports.append(f"from {mod.__name__} import {kernel.py_func.__qualname__} as _k{len(imports)}")
+    sources.update(_sources(mod))
+    name = imports[-1].rsplit(" ", 1)[1]
+    return [f"{name}({', '.join([meas, out, 't', *states[at:at + arity]])})"], at + arity
+
+
+def segments_dir():
+    """Where composed segments' modules are written: ``$AFCS_CACHE`` or ``~/.cache/afcs``, then
+    ``native/`` (numba keeps their compiled code in ``__pycache__`` beside them)."""
+    from ..cache import cache_root
+
+    return cache_root() / "native"
+
+
+@functools.lru_cache(maxsize=None)
+def compose(kernels):
+    """The compiled segment of a run whose laws step with `kernels`, in that order.
+
+    Parameters
+    ----------
+    kernels : tuple of (kernel, int)
+        Each law's kernel (:meth:`afcs.laws.base.Law.native_step`): a module-level numba function
+        ``kernel(meas, out, t, *state)``, or a :class:`Wrap` of one; and the number of its state
+        arrays (a Wrap's and its inner kernel's together).
+
+    Returns
+    -------
+    numba dispatcher
+        ``segment(ip, fp, meas, out, row, k0, k1, flags, *states)`` (module docstring), the laws'
+        states laid end to end.
+
+    Its source is written once under :func:`segments_dir`, named for the kernels and for the
+    sources it compiles (this module's, the kernels' modules' and those of the project's modules
+    they name), so that numba compiles it once a machine and an edited source gives a new one.
+    (numba's cache of a function tracks its own file only: one that calls another file's function
+    would keep calling its old code.)
+
+    Raises
+    ------
+    TypeError
+        If a kernel is not a numba function its module gives by its name.
+    """
+    import hashlib
+    import importlib.util
+    import inspect
+    import tempfile
+
+    imports, steps, states, sources = [], [], [], set()
+    for j, (kernel, arity) in enumerate(kernels):
+        own = [f"s{j}_{i}" for i in range(int(arity))]
+        lines, _ = _emit(kernel, int(arity), "m", "o", own, 0, imports, sources)
+        steps.append("\n".join([f"    if law_due(ip, {j}, k):", f"        read_measures(ip, fp, meas, {j})",
+                                f"        m, o = law_views(ip, meas, out, {j})",
+                                *(f"        {line}" for line in lines), f"        write_commands(ip, fp, out, {j})"]))
+        states += own
+    names = ", ".join(repr(k) if isinstance(k, Wrap) else _name(k) for k, _ in kernels) or "(none)"
+    src = _SEGMENT_SOURCE.format(names=names, imports="\n".join(imports), states="".join(f", {s}" for s in states),
+                                 steps="\n".join(steps) or "    return")
+    digest = hashlib.sha256(src.encode())
+    for text in sorted(sources | {inspect.getsource(inspect.getmodule(compose))}):
+        digest.update(text.encode())
+    folder = segments_dir()
+    stem = f"segment_{digest.hexdigest()[:20]}"
+    path = folder / f"{stem}.py"
+    if not path.exists() or path.read_text() != src:
+        folder.mkdir(parents=True, exist_ok=True)
+        # written under a temporary name and renamed: processes composing at once never import half a file
+        with tempfile.NamedTemporaryFile("w", dir=folder, suffix=".tmp", delete=False) as f:
+            f.write(src)
+        os.replace(f.name, path)
+    spec = importlib.util.spec_from_file_location(f"afcs_native_{stem}", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module
+    spec.loader.exec_module(module)
+    return module.segment
+
+
+__all__ = ["Io", "LAYOUT_RELEASES", "Wrap", "compose", "entry_points", "exec_pointer", "instant", "law_due",
+           "law_views", "native_jit", "node_pointer", "node_value", "read_measures", "sample", "segments_dir",
+           "step_watched", "unavailable", "write_commands", "LAW", "NOT_QUIET", "SAMPLE"]

@@ -230,60 +230,79 @@ def _compiled_advance(run, watch):
 
 
 class _Segments:
-    """A run's compiled segments (:mod:`afcs.sim.native`): the arrays, and the law's segment now."""
+    """A run's compiled segments (:mod:`afcs.sim.native`): the arrays, and the laws' segment now."""
 
-    def __init__(self, io, law, no_law):
-        self.io, self.law, self._no_law = io, law, no_law
+    def __init__(self, io, laws, steps):
+        from .native import compose
+
+        self.io, self.laws, self._compose = io, list(zip(laws, steps)), compose
 
     def spec(self):
-        """``(segment, state)`` for the instant the run is at, or None to take it in the interpreter."""
-        if self.law is None:
-            return self._no_law
-        return self.law.native_step()
+        """``(segment, states)`` for the instant the run is at, or None to take it in the interpreter
+        (a law gives no kernel there)."""
+        kernels, states = [], ()
+        for law, steps in self.laws:
+            got = law.native_step(steps)
+            if got is None:
+                return None
+            kernels.append((got[0], len(got[1])))
+            states += tuple(got[1])
+        return self._compose(tuple(kernels)), states
 
 
 def _owner(cls, attr):
     return next((c for c in cls.__mro__ if attr in c.__dict__), None)
 
 
-def _native_segments(sim, t0, watch, rec, conds):
+def native_refusal(law):
+    """Why a law's :meth:`~afcs.laws.base.Law.native_step` may not stand for its step in a compiled
+    segment (a sentence), or None: its class must give it beside the ``step_vector`` the loop would
+    call, neither replaced on the instance. (Sensors, the Simulation's, are checked apart.)"""
+    cls = type(law)
+    if not _vector_step(law) or "native_step" in vars(law) or "step_vector" in vars(law) or (
+            _owner(cls, "native_step") is not _owner(cls, "step_vector")):
+        # (the base class's native_step, which gives none, is not a step_vector's class's)
+        return f"{cls.__name__} gives no compiled step of the step the loop would call"
+    return None
+
+
+def _native_segments(sim, t0, watch, rec, conds, rec_div):
     """``(segments, None)`` when the run's loop can be compiled (:mod:`afcs.sim.native`), else
-    ``(None, why not)``: no law or one law whose class gives a :meth:`~afcs.laws.base.Law.native_step`
-    beside the ``step_vector`` the loop would call, without sensors or brief measurements."""
+    ``(None, why not)``: every law passes :func:`native_refusal` and has no sensors. (A law with brief
+    measurements gets all of them at every step in a segment.)"""
     if not isinstance(sim.native_loop, (bool, np.bool_)):
         raise ParameterError(f"Simulation.native_loop must be True or False, got {sim.native_loop!r}")
     if not sim.native_loop:
         return None, "Simulation.native_loop is off"
-    if len(sim._laws) > 1:
-        return None, "more than one law"
-    law = div = None
-    meas = cmds = ()
-    if sim._laws:
-        law, div, meas, cmds, sensors = sim._laws[0]
+    for law, div, meas, cmds, sensors in sim._laws:
         cls = type(law)
         if sensors is not None:
-            return None, "the law measures through sensors"
-        if not _vector_step(law) or "native_step" in vars(law) or "step_vector" in vars(law) or (
-                _owner(cls, "native_step") is not _owner(cls, "step_vector")):
-            # (the base class's native_step, which gives none, is not a step_vector's class's)
-            return None, f"{cls.__name__} gives no compiled segment of the step the loop would call"
-        if getattr(law, "brief_measures", 0):
-            return None, f"{cls.__name__} takes brief measurements"
+            return None, f"{cls.__name__} measures through sensors"
+        why = native_refusal(law)
+        if why:
+            return None, why
     from . import native
 
     why = native.unavailable()
     if why:
         return None, why
-    n_out, n_log = (len(law.commands) + len(law.logs), len(law.logs)) if law is not None else (0, 0)
+    laws, starts, at = [], [], 0
+    for law, div, meas, cmds, _ in sim._laws:
+        n_out = len(law.commands) + len(law.logs)
+        laws.append((div, [(b.node, b.scale, b.offset) for b in meas], [(b.node, b.scale, b.offset) for b in cmds],
+                     n_out))
+        starts.append(at)
+        at += n_out
+    logs = [starts[li] + len(sim._laws[li][0].commands) + tuple(sim._laws[li][0].logs).index(key)
+            for _, li, key in rec["logs"]]
     tests, _, _ = _envelopes(conds, lambda c: c.sample_envelope())
     try:
-        io = native.Io(sim.fdm, t0, sim.dt, div or 1, [(b.node, b.scale, b.offset) for b in meas],
-                       [(b.node, b.scale, b.offset) for b in cmds],
-                       [(b.node, b.scale, b.offset, lo, hi) for b, lo, hi in watch], rec["nodes"], n_out, n_log,
-                       [(rec["index"][n], lo, hi) for n, (lo, hi) in tests.items()])
+        io = native.Io(sim.fdm, t0, sim.dt, laws, [(b.node, b.scale, b.offset, lo, hi) for b, lo, hi in watch],
+                       rec["nodes"], logs, [(rec["index"][n], lo, hi) for n, (lo, hi) in tests.items()])
     except RuntimeError as exc:
         return None, str(exc)
-    return _Segments(io, law, (native.no_law_segment, ())), None
+    # a segment spans at most a sample period: a law steps at most this often in one
+    return _Segments(io, [law for law, *_ in sim._laws], [rec_div // div + 1 for _, div, *_ in sim._laws]), None
 
 
 class Simulation:
@@ -870,7 +889,7 @@ class Run:
         self._logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
         watch, self._watched = sim._watch(conds)
         self._advance = _compiled_advance(f.run, [(b.get, b.scale, b.offset, lo, hi) for b, lo, hi in watch])
-        self._native, self.loop_reason = _native_segments(sim, self._t0, watch, rec, conds)
+        self._native, self.loop_reason = _native_segments(sim, self._t0, watch, rec, conds, self._rec_div)
         self._quiet, self._always = _compiled_quiet(conds, rec["index"])
         # the same test on the signals now (Run.check): a row of just the conditions' signals
         now = list(dict.fromkeys([n for n, _ in self._cond_cols] +
@@ -931,7 +950,7 @@ class Run:
         laws, native = self._laws, self._native
         if native is not None:
             io = native.io
-            ip, fp, meas, out, row = io.ip, io.fp, io.meas, io.out, io.row
+            ip, fp, meas, out, row, views = io.ip, io.fp, io.meas, io.out, io.row, io.views
             from .native import LAW as flags, NOT_QUIET, SAMPLE
             always = self._always
         progress, duration = self._progress, self._duration
@@ -975,9 +994,10 @@ class Run:
                     done = advance(k_next - k)
                 else:
                     seg, state = seg
-                    if law_out and law_out[0] is not out:
-                        out[:] = law_out[0]      # the interpreter's last step (commands and logs)
-                        law_out[0] = out
+                    for li, view in enumerate(views):
+                        if law_out[li] is not view:
+                            view[:] = law_out[li]     # the interpreter's last step (commands and logs)
+                            law_out[li] = view
                     # the law's step here, the sample, and the steps to k_next in one call, unless the
                     # sample must be checked before the steps
                     last = k == k_end or (sampled and always)
