@@ -72,6 +72,31 @@ def test_beside_the_autopilot_through_blocks_of_draws_fixes_and_an_outage():
     assert nav._ints[kernels.PK_K] > 3 * nav._imu.BLOCK and res.t_end == 90.0
 
 
+@pytest.mark.parametrize("flown", [False, True])
+def test_many_samples_a_call_with_1_hz_fixes(flown, monkeypatch):
+    """With the default 1 Hz fixes a call takes 256 samples (25.6 s: a block of the IMU's draws and
+    more), and over 300 s the receiver's block is crossed too; at 10 Hz fixes (the tests above) a call
+    that long would need more fixes than a block holds, and the run takes a sample a call instead."""
+    from afcs.sim.simulation import _Segments
+
+    spans, spec = [], _Segments.spec
+
+    def spy(self, span):
+        got = spec(self, span)
+        spans.append((span, got is not None))
+        return got
+
+    monkeypatch.setattr(_Segments, "spec", spy)
+    _same(seconds=300.0, flown=flown, gnss_hz=1.0, outages=((100.0, 130.0),))
+    long = [ok for span, ok in spans if span > 12]
+    assert len(long) > 10 and all(long)
+    spans.clear()
+    _fly(True, 60.0, flown=flown)                 # 10 Hz fixes: the calls of 256 samples refused
+    full = 256 * 12
+    assert any(span == full for span, _ in spans) and not any(ok for span, ok in spans if span == full)
+    assert any(ok for span, ok in spans if span == 12)
+
+
 def test_flown_on_it_with_the_law_at_a_third_of_the_imus_rate():
     """OnNavigation at 120 Hz around the autopilot's kernel at 40 Hz: the law's step every third navigator
     step, its outputs held between, in the segment as in the interpreter."""

@@ -120,6 +120,30 @@ def test_a_condition_without_a_sample_envelope_is_checked_on_every_sample():
     assert res.reason.startswith("late")
 
 
+def test_samples_outside_an_envelope_are_checked_and_the_run_goes_on_until_one_stops_it():
+    """A condition whose sample envelope is narrower than what stops it: the samples outside it come back
+    from the compiled run one by one, are checked, and the flight goes on from each until one stops it."""
+    checked = []
+
+    class Far(Condition):
+        name = "far"
+        signals = ("x",)
+
+        def check(self, t, values):
+            checked.append(t)
+            return f"far: x = {values['x']:.3f} m at t = {t:.3f} s" if values["x"] > 0.8 else None
+
+        def sample_envelope(self):
+            return {"x": (-math.inf, 0.5)}
+
+    res = _same(lambda sim, pid: sim.add_condition(Far()), duration=6.0)
+    assert res.reason.startswith("far") and res.timeseries.x.iloc[-1] > 0.8
+    ts = res.timeseries
+    noisy = ts.t[ts.x >= 0.5]
+    # each sample outside the envelope was checked (in both runs), and only those
+    assert len(noisy) > 10 and sorted(set(checked)) == sorted(noisy) and len(checked) == 2 * len(noisy)
+
+
 def test_pieces_of_odd_lengths_as_a_learning_environment_advances():
     """A run advanced in pieces that end between samples and between law steps is the run in one go."""
     pieces = _same(pieces=[1, 7, 3, 13, 2, 400, 5, 169], duration=1.5)
@@ -363,13 +387,13 @@ def test_a_composed_segment_is_named_for_its_kernels_alone():
     src = ("from afcs.sim import native; from afcs.laws import transport_kernels as k; "
            "from afcs.nav import kernels as n; "
            "w = native.Wrap(n.on_navigation_pre, n.on_navigation_post, 10, k.autopilot_native); "
-           "print(native.compose(((k.yaw_damper_native, 2), (w, 14))).py_func.__module__)")
+           "print(native.compose(((k.yaw_damper_native, 2), (w, 14))).__name__)")
     names = [subprocess.run([sys.executable, "-c", src], capture_output=True, text=True, check=True).stdout.strip()
              for _ in range(2)]
     assert names[0] == names[1] and names[0].startswith("afcs_native_segment_")
     from afcs.laws import transport_kernels as k
 
-    other = native.compose(((k.yaw_damper_native, 2),)).py_func.__module__
+    other = native.compose(((k.yaw_damper_native, 2),)).__name__
     assert other != names[0]
     text = (native.segments_dir() / f"{names[0][len('afcs_native_'):]}.py").read_text()
     assert "0x" not in text and "autopilot_native" in text and "on_navigation_pre" in text

@@ -509,6 +509,10 @@ class Navigator(Law):
         is none (:meth:`native_step`)."""
         if not self._fast or self._latent or self._k < 1:
             return None
+        rows = int(self._ints[kernels.PK_GROWS])
+        fixes = steps // self._every + 1 if rows and self._every else 0
+        if fixes > rows:
+            return None                 # more fixes than a block in one segment: the interpreter's
         if not self._native:
             self.flush()
         ints = self._ints
@@ -519,11 +523,7 @@ class Navigator(Law):
             blocks += [self._imu.block() for _ in range(-(-(steps - left) // self._imu.BLOCK))]
             self._z = np.concatenate(blocks)
             ints[kernels.PK_Z] = 0
-        rows = int(ints[kernels.PK_GROWS])
-        if rows and self._every:
-            fixes = steps // self._every + 1
-            if fixes > rows:
-                return None             # more fixes than a block between two samples: the interpreter's
+        if fixes:
             at = int(ints[kernels.PK_GZ])
             if rows - at < fixes:
                 # the rows left moved first, then the receiver's next draws after them, in place

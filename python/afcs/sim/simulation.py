@@ -232,17 +232,22 @@ def _compiled_advance(run, watch):
 class _Segments:
     """A run's compiled segments (:mod:`afcs.sim.native`): the arrays, and the laws' segment now."""
 
-    def __init__(self, io, laws, steps):
+    #: Rows a call of the composed module's ``run`` fills at most (a sample a row).
+    ROWS = 256
+
+    def __init__(self, io, laws, divs):
         from .native import compose
 
-        self.io, self.laws, self._compose = io, list(zip(laws, steps)), compose
+        self.io, self.laws, self._compose = io, list(zip(laws, divs)), compose
+        self.rows = np.zeros((self.ROWS, len(io.row)))
 
-    def spec(self):
-        """``(segment, states)`` for the instant the run is at, or None to take it in the interpreter
-        (a law gives no kernel there)."""
+    def spec(self, span):
+        """``(module, states)`` for the instant the run is at and the `span` JSBSim steps after it (the
+        composed module: :func:`afcs.sim.native.compose`), or None to take the instant in the
+        interpreter (a law gives no kernel there, or none that deep)."""
         kernels, states = [], ()
-        for law, steps in self.laws:
-            got = law.native_step(steps)
+        for law, div in self.laws:
+            got = law.native_step(span // div + 1)
             if got is None:
                 return None
             kernels.append((got[0], len(got[1])))
@@ -266,7 +271,7 @@ def native_refusal(law):
     return None
 
 
-def _native_segments(sim, t0, watch, rec, conds, rec_div):
+def _native_segments(sim, t0, watch, rec, conds):
     """``(segments, None)`` when the run's loop can be compiled (:mod:`afcs.sim.native`), else
     ``(None, why not)``: every law passes :func:`native_refusal` and has no sensors. (A law with brief
     measurements gets all of them at every step in a segment.)"""
@@ -301,8 +306,7 @@ def _native_segments(sim, t0, watch, rec, conds, rec_div):
                        rec["nodes"], logs, [(rec["index"][n], lo, hi) for n, (lo, hi) in tests.items()])
     except RuntimeError as exc:
         return None, str(exc)
-    # a segment spans at most a sample period: a law steps at most this often in one
-    return _Segments(io, [law for law, *_ in sim._laws], [rec_div // div + 1 for _, div, *_ in sim._laws]), None
+    return _Segments(io, [law for law, *_ in sim._laws], [div for _, div, *_ in sim._laws]), None
 
 
 class Simulation:
@@ -889,7 +893,7 @@ class Run:
         self._logged = eval("lambda out: [" + ", ".join(log_terms) + "]", {"nan": math.nan})  # noqa: S307
         watch, self._watched = sim._watch(conds)
         self._advance = _compiled_advance(f.run, [(b.get, b.scale, b.offset, lo, hi) for b, lo, hi in watch])
-        self._native, self.loop_reason = _native_segments(sim, self._t0, watch, rec, conds, self._rec_div)
+        self._native, self.loop_reason = _native_segments(sim, self._t0, watch, rec, conds)
         self._quiet, self._always = _compiled_quiet(conds, rec["index"])
         # the same test on the signals now (Run.check): a row of just the conditions' signals
         now = list(dict.fromkeys([n for n, _ in self._cond_cols] +
@@ -950,9 +954,10 @@ class Run:
         laws, native = self._laws, self._native
         if native is not None:
             io = native.io
-            ip, fp, meas, out, row, views = io.ip, io.fp, io.meas, io.out, io.row, io.views
-            from .native import LAW as flags, NOT_QUIET, SAMPLE
+            ip, fp, meas, out, row, views, rows = io.ip, io.fp, io.meas, io.out, io.row, io.views, native.rows
+            from .native import LAW as flags, NOISY, NOT_QUIET, REACHED, SAMPLE, TRIPPED
             always = self._always
+            many = rows.shape[0] * rec_div
         progress, duration = self._progress, self._duration
         prog_every = max(base, (int(round(duration / dt)) // 100) // base * base) if progress and duration else 0
         reason = None
@@ -969,51 +974,93 @@ class Run:
                     self._applied.append(ev)
                 # (the run's first instant is the interpreter's: a model's JSBSim exception there is
                 # reported, where inside a compiled segment it would end the process)
-                seg = native.spec() if native is not None and k > 0 else None
-                sampled = k % rec_div == 0 or k == k_end
-                # JSBSim then steps up to the next instant something happens (the interpreter's laws'
-                # next step; a compiled segment's next sample, it takes the law's steps itself)
-                step = base if seg is None else rec_div
-                k_next = min((k // step + 1) * step, k_end)
-                if events:
-                    k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
-                    if k < k_ev < k_next:
-                        k_next = k_ev
-                if seg is None:
-                    li = 0
-                    for div, law_step in laws:
-                        if k % div == 0:
-                            law_out[li] = law_step(t)
-                        li += 1
-                    if sampled:
-                        reason = self._sample(t)
-                        if reason:
-                            break
-                    if k == k_end:
-                        break
-                    done = advance(k_next - k)
-                else:
-                    seg, state = seg
-                    for li, view in enumerate(views):
-                        if law_out[li] is not view:
-                            view[:] = law_out[li]     # the interpreter's last step (commands and logs)
-                            law_out[li] = view
-                    # the law's step here, the sample, and the steps to k_next in one call, unless the
-                    # sample must be checked before the steps
-                    last = k == k_end or (sampled and always)
-                    done = seg(ip, fp, meas, out, row, k, k if last else k_next, flags | sampled * SAMPLE, *state)
-                    if sampled:
-                        values = row.tolist()
-                        self._rows.append(values)
-                        if done == NOT_QUIET or always:
-                            reason = self._check_row(t, values, done != NOT_QUIET)
+                seg, resumed = None, False
+                if native is not None and k > 0:
+                    if not always and k < k_end:
+                        # several samples in one call, up to the next event, progress report or the end
+                        k1 = min(k_end, k + many)
+                        if events:
+                            k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
+                            if k < k_ev < k1:
+                                k1 = k_ev
+                        if prog_every:
+                            k1 = min(k1, (k // prog_every + 1) * prog_every)
+                        seg = native.spec(k1 - k)
+                        if seg is not None:
+                            mod, state = seg
+                            for li, view in enumerate(views):
+                                if law_out[li] is not view:
+                                    view[:] = law_out[li]   # the interpreter's last step (commands and logs)
+                                    law_out[li] = view
+                            code, kq, n, done = mod.run(ip, fp, meas, out, rows, k, k1, rec_div, flags, *state)
+                            if n:
+                                self._rows.extend(rows[:n].tolist())
+                            if code == REACHED:
+                                if prog_every and k1 // prog_every != k // prog_every:
+                                    progress(k1 * dt, duration)
+                                k = k1
+                                continue
+                            # from the instant kq: its laws and sample taken (the sample checked when a
+                            # condition might fire on it), then its steps, or the watch's finding in them
+                            k, t = kq, t0 + kq * dt
+                            k_next = min((k // rec_div + 1) * rec_div, k1)
+                            if code == NOISY:
+                                reason = self._check_row(t, self._rows[-1], False)
+                                if reason:
+                                    break
+                            if code != TRIPPED:
+                                done = mod.segment(ip, fp, meas, out, row, k, k_next, 0, *state)
+                            seg, resumed = mod.segment, True
+                    if seg is None:
+                        seg = native.spec(rec_div)
+                        if seg is not None:
+                            seg = (seg[0].segment, seg[1])
+                if not resumed:
+                    sampled = k % rec_div == 0 or k == k_end
+                    # JSBSim then steps up to the next instant something happens (the interpreter's laws'
+                    # next step; a compiled segment's next sample, it takes the law's steps itself)
+                    step = base if seg is None else rec_div
+                    k_next = min((k // step + 1) * step, k_end)
+                    if events:
+                        k_ev = int(math.ceil((events[0].t - t0) / dt - 0.5))
+                        if k < k_ev < k_next:
+                            k_next = k_ev
+                    if seg is None:
+                        li = 0
+                        for div, law_step in laws:
+                            if k % div == 0:
+                                law_out[li] = law_step(t)
+                            li += 1
+                        if sampled:
+                            reason = self._sample(t)
                             if reason:
                                 break
-                            if k == k_end:
-                                break
-                            done = seg(ip, fp, meas, out, row, k, k_next, 0, *state)
-                    if k == k_end:
-                        break
+                        if k == k_end:
+                            break
+                        done = advance(k_next - k)
+                    else:
+                        seg, state = seg
+                        for li, view in enumerate(views):
+                            if law_out[li] is not view:
+                                view[:] = law_out[li]     # the interpreter's last step (commands and logs)
+                                law_out[li] = view
+                        # the law's step here, the sample, and the steps to k_next in one call, unless the
+                        # sample must be checked before the steps
+                        last = k == k_end or (sampled and always)
+                        done = seg(ip, fp, meas, out, row, k, k if last else k_next, flags | sampled * SAMPLE,
+                                   *state)
+                        if sampled:
+                            values = row.tolist()
+                            self._rows.append(values)
+                            if done == NOT_QUIET or always:
+                                reason = self._check_row(t, values, done != NOT_QUIET)
+                                if reason:
+                                    break
+                                if k == k_end:
+                                    break
+                                done = seg(ip, fp, meas, out, row, k, k_next, 0, *state)
+                        if k == k_end:
+                            break
                 kk, stop = k, None
                 while done:
                     # a watched signal left its envelope between samples: check there (reading
