@@ -114,3 +114,46 @@ def test_the_cg_parameter_moves_the_trimmed_cg_forward():
     assert x[1] < x[0] - 1.0              # SI, x aft positive: 40 % of the payload (50,000 lb) forward, 2 m
     with pytest.raises(ParameterError, match="turbulence"):
         get_scenario("recover-nominal").run(turbulence="stormy")
+
+
+@pytest.mark.parametrize("course_deg, along", [(267.0, 0.0), (267.0, 5000.0), (87.0, 1000.0), (300.0, -200.0)])
+def test_the_threshold_conditions_sample_envelope_holds_no_stop(course_deg, along):
+    """Inside the envelope the along-track distance is above the stop's, at the band's corners on the
+    longitude bound and at random points; just outside the bound it can be at or below (so the
+    envelope is not a band left wide open)."""
+    import numpy as np
+
+    from afcs.laws.transport import ApproachPath
+    from afcs.scenarios.recover import _Reached, approach_path
+
+    base = approach_path()
+    path = ApproachPath(threshold_lat=base.threshold_lat, threshold_lon=base.threshold_lon,
+                        course=math.radians(course_deg))
+    env = _Reached(path=path, along=along).sample_envelope()
+    (la, lb), (oa, ob) = env["lat"], env["lon"]
+    edge = np.nextafter(oa, math.inf) if math.isfinite(oa) else np.nextafter(ob, -math.inf)
+    rng = np.random.default_rng(7)
+    lats = np.r_[np.nextafter(la, math.inf), np.nextafter(lb, -math.inf), rng.uniform(la, lb, 3000)]
+    far = (edge + 0.3) if math.isfinite(oa) else (edge - 0.3)
+    lons = np.r_[edge, edge, rng.uniform(min(edge, far), max(edge, far), 3000)]
+    a = np.array([path.deviations(x, y, 0.0)[0] for x, y in zip(lats, lons)])
+    assert (a > along).all()
+    # at the band's middle the bound is the stop plus the band's worst case (the latitude's share of the
+    # along-track distance at the band's edge) and no more
+    mid = path.deviations(0.5 * (la + lb), edge, 0.0)[0]
+    assert along < mid < along + abs(math.cos(path.course)) * 6.4e6 * _Reached.BAND + 500.0
+    # a course near north or south has none
+    north = ApproachPath(threshold_lat=base.threshold_lat, threshold_lon=base.threshold_lon, course=math.radians(10.0))
+    assert _Reached(path=north, along=along).sample_envelope() is None
+
+
+def test_the_envelope_changes_nothing_but_how_often_the_stop_is_checked(nominal, monkeypatch):
+    """recover-nominal with the threshold's sample envelope (many samples a compiled call) and without it
+    (a call and a check each sample): the same record bit for bit, the same stop and verdicts."""
+    from afcs.scenarios.recover import _Reached
+
+    monkeypatch.setattr(_Reached, "sample_envelope", lambda self: None)
+    plain = get_scenario("recover-nominal").run()
+    assert nominal.timeseries.equals(plain.timeseries)
+    assert nominal.reason == plain.reason and nominal.metrics == plain.metrics
+    assert [(v.name, v.passed) for v in nominal.verdicts] == [(v.name, v.passed) for v in plain.verdicts]

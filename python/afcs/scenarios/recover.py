@@ -220,11 +220,36 @@ class _Reached(Condition):
     signals: tuple = ("lat", "lon", "h")
     name = "reached"
 
+    #: Half the latitude band of the sample envelope, rad (about 55 km each side of the threshold).
+    BAND = math.radians(0.5)
+
     def check(self, t, values):
         a, _, _, _ = self.path.deviations(values["lat"], values["lon"], values["h"])
         if a <= self.along:
             return f"{self.label}: {a:.0f} m before the threshold at t = {t:.2f} s"
         return None
+
+    def sample_envelope(self):
+        """Where a sample cannot be at or past the stop: the latitude within :attr:`BAND` of the
+        threshold's, and the longitude beyond the bound that keeps the along-track distance above
+        `along` over the whole band; None for a course within 30 deg of north or south, along which
+        the longitude says little (then every sample is checked).
+
+        In the threshold's tangent plane (:func:`afcs.laws.transport_kernels.ils_deviations`) the
+        along-track distance is ``-(dx cos c + dy sin c)``, ``dx = dlat r_m``, ``dy = dlon r_n cos(mid)``
+        with ``mid`` the mean latitude: over the band ``dx cos c`` is at most ``|cos c| r_m BAND`` and
+        ``cos(mid)`` at least ``cos(|lat0| + BAND / 2)``; a metre is added for rounding.
+        """
+        lat0, lon0, cos_c, sin_c, r_m, r_n = self.path._frame[:6]
+        s = -sin_c                              # along grows with dy times s
+        if abs(s) < 0.5:
+            return None
+        band = self.BAND
+        d = (self.along + abs(cos_c) * r_m * band + 1.0) / abs(s)     # |dy| beyond which along > `along`
+        c_min = math.cos(abs(lat0) + 0.5 * band)
+        dlon = d / (r_n * c_min) if d > 0.0 else d / r_n
+        lon = (lon0 + dlon, math.inf) if s > 0.0 else (-math.inf, lon0 - dlon)
+        return {"lat": (lat0 - band, lat0 + band), "lon": lon}
 
 
 #: Turbulence levels of MIL-F-8785C (3.7.2): the wind speed at 20 ft (kt) that sets the intensity

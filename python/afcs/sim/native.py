@@ -32,6 +32,11 @@ kernels is a source file, under :func:`segments_dir`). Every segment
 * it returns 0 when `k1` is reached, else the number of steps done when a
   watched signal left its envelope.
 
+The composed module's ``run`` does the same over many samples in one call
+(rows into a buffer), coming back only for a sample a condition might fire
+on, a full buffer or a watched signal out of its envelope; a Simulation
+uses it up to its next event when every condition has a sample envelope.
+
 A run with a law that offers none, or that measures through sensors, runs
 the interpreted loop.
 
