@@ -97,8 +97,10 @@ def test_an_unreachable_scheduler_is_a_named_error_in_bounded_time(tmp_path):
                      scheduler_timeout=1.0)
 
 
-#: Short runs for the fault injection: the Qball-X4 square at four thrust losses (about 2 s each).
-QUICK = [{"scenario": "qballx4-square", "loss": loss, "leg_time": 6.0} for loss in (0.0, 0.1, 0.15, 0.2)]
+#: Short runs for the fault injection: the Qball-X4 square at four thrust losses, 255 s flown each (about
+#: 0.8 s in compiled segments: long enough that a worker killed 0.3 s into a run is killed inside it; the
+#: 39 s of legs of 6 s took 0.13 s, and a run ended before the kill)
+QUICK = [{"scenario": "qballx4-square", "loss": loss, "leg_time": 60.0} for loss in (0.0, 0.1, 0.15, 0.2)]
 _COLS = ["reason", "passed", "metric.rms_error_m", "metric.min_height_m"]
 
 

@@ -117,9 +117,14 @@ def test_long_segments_draw_ahead_as_deep_as_they_go():
     assert len(res.timeseries) == 16
 
 
-def test_a_delayed_receiver_runs_interpreted_instants_and_flies_the_same():
+def test_a_delayed_receiver_runs_interpreted_instants_and_flies_the_same(monkeypatch):
     """A receiver with a latency gives no compiled step (its fixes wait in Python): every instant is the
     interpreter's, in a run whose loop could otherwise be compiled."""
+    from afcs.sim.simulation import _Segments
+
+    given, spec = [], _Segments.spec
+    monkeypatch.setattr(_Segments, "spec", lambda self, span: given.append(spec(self, span)) or given[-1])
     (a, ra, _), (b, _, _) = _fly(True, 60.0, latency=0.2), _fly(False, 60.0, latency=0.2)
     assert ra.loop_reason is None
+    assert len(given) > 100 and all(g is None for g in given)
     assert a.timeseries.equals(b.timeseries)

@@ -151,9 +151,18 @@ def test_the_envelope_changes_nothing_but_how_often_the_stop_is_checked(nominal,
     """recover-nominal with the threshold's sample envelope (many samples a compiled call) and without it
     (a call and a check each sample): the same record bit for bit, the same stop and verdicts."""
     from afcs.scenarios.recover import _Reached
+    from afcs.sim import native
+    from afcs.sim.simulation import _Segments
 
+    spans, spec = [], _Segments.spec
+    monkeypatch.setattr(_Segments, "spec", lambda self, span: spans.append(span) or spec(self, span))
+    get_scenario("recover-nominal").run(duration=120.0)
+    if native.unavailable() is None:            # (the envelope lets a call take many samples)
+        assert max(spans) > 12
+    spans.clear()
     monkeypatch.setattr(_Reached, "sample_envelope", lambda self: None)
     plain = get_scenario("recover-nominal").run()
+    assert not spans or max(spans) == 12        # a sample a call: the stop checked at every sample
     assert nominal.timeseries.equals(plain.timeseries)
     assert nominal.reason == plain.reason and nominal.metrics == plain.metrics
     assert [(v.name, v.passed) for v in nominal.verdicts] == [(v.name, v.passed) for v in plain.verdicts]
