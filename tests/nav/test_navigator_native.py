@@ -104,11 +104,35 @@ def test_flown_on_it_with_the_law_at_a_third_of_the_imus_rate():
     assert res.timeseries.nav_err_att.max() > 0.0
 
 
-def test_a_pause_of_the_compiled_step_hands_the_state_over_both_ways():
+@pytest.mark.parametrize("flown, imu_hz", [(False, 40.0), (True, 120.0)])
+def test_a_pause_of_the_compiled_step_hands_the_state_over_both_ways(flown, imu_hz, monkeypatch):
     """The interpreter takes 20-31.3 s (an instant between samples) and the segments the rest: the
-    navigator's and the wrapper's state go from the segments to Python and back unchanged."""
-    _same(seconds=60.0, pause=(20.0, 31.3))
-    _same(seconds=60.0, flown=True, imu_hz=120.0, pause=(20.0, 31.3))
+    navigator's and the wrapper's state go from the segments to Python and back unchanged. The calls
+    before and after the pause were compiled, those inside were not, and the flight with the pause is
+    the flight without it."""
+    from afcs.sim.simulation import _Segments
+
+    given, spec = [], _Segments.spec
+
+    def spy(self, span):
+        got = spec(self, span)
+        given.append(got is not None)
+        return got
+
+    monkeypatch.setattr(_Segments, "spec", spy)
+    paused, _ = _same(seconds=60.0, flown=flown, imu_hz=imu_hz, pause=(20.0, 31.3))
+    # the spy sees the compiled run's calls (the interpreted twin has none): compiled before, refused
+    # through the pause (its 904 instants each asked at its two depths; outside it a long call at
+    # 10 Hz fixes may be refused once before a short one is taken), compiled after
+    import itertools
+
+    runs = [(ok, len(list(g))) for ok, g in itertools.groupby(given)]
+    longest = max(range(len(runs)), key=lambda i: (not runs[i][0], runs[i][1]))
+    assert not runs[longest][0] and runs[longest][1] >= 2 * 452
+    assert all(n == 1 for i, (ok, n) in enumerate(runs) if not ok and i != longest)
+    assert any(ok for ok, _ in runs[:longest]) and any(ok for ok, _ in runs[longest + 1:])
+    whole, _, _ = _fly(True, 60.0, flown=flown, imu_hz=imu_hz)
+    assert paused.timeseries.equals(whole.timeseries)
 
 
 def test_long_segments_draw_ahead_as_deep_as_they_go():

@@ -416,3 +416,17 @@ def test_a_kernel_not_at_a_modules_top_level_is_refused():
 
     with pytest.raises(TypeError, match="on_navigation_pre takes 10 state arrays, not 9"):
         native.compose(((native.Wrap(n.on_navigation_pre, n.on_navigation_post, 9, k.autopilot_native), 13),))
+
+
+def test_a_cache_folder_that_cannot_be_written_leaves_the_run_to_the_interpreter(tmp_path, monkeypatch):
+    """AFCS_CACHE naming a file: no segment can be written, the run says why and flies interpreted, the
+    same flight."""
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    monkeypatch.setenv("AFCS_CACHE", str(blocker))
+    assert "cannot be made" in native.segments_unwritable()
+    res, run = _fly(True, duration=1.0)
+    assert "cannot be made" in run.loop_reason and res.reason == "completed"
+    monkeypatch.delenv("AFCS_CACHE")
+    other, _ = _fly(True, duration=1.0)
+    assert res.timeseries.equals(other.timeseries)

@@ -65,8 +65,8 @@ class Law:
         law flying another gives an :class:`afcs.sim.native.Wrap` of that one's. The Simulation
         composes the kernels of a run's laws into one segment (:func:`afcs.sim.native.compose`) that
         reads and writes the laws' signals and steps JSBSim (the law never sees JSBSim). Asked again
-        at every sample (a law whose reference becomes one it cannot compile returns None then, and
-        the instant is the interpreter's). The Simulation uses it only while it would call the
+        at every compiled call, one sample or many (a law whose reference becomes one it cannot
+        compile returns None then, and the instant is the interpreter's). The Simulation uses it only while it would call the
         ``step_vector`` of the class that defines it, neither replaced on the instance, without
         sensors (docs/performance.md).
         """

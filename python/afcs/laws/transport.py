@@ -201,11 +201,10 @@ class AutopilotSettings:
 class YawDamper(Law):
     """Washed-out yaw rate to the series rudder: ``delta = k s tau/(tau s + 1) r``.
 
-    Its interpreted step is a few operations, which cost less there (0.3 us a
-    call) than a call into compiled code does (0.8 us, measured); inside a
-    compiled segment it is :func:`afcs.laws.transport_kernels.yaw_damper_native`.
-    The gain, washout, limit and rate are read at every step (by a segment, at
-    every sample).
+    One formula, :func:`afcs.laws.transport_kernels.yaw_damper_native`, for its
+    interpreted step and inside a compiled segment. The gain, washout, limit
+    and rate are read at every interpreted step, and at the start of every
+    compiled call.
 
     Parameters
     ----------
@@ -227,18 +226,22 @@ class YawDamper(Law):
         import numpy as np
 
         self.gain, self.washout, self.limit, self.rate_hz = gain, washout, limit, rate_hz
-        # the washout's low-pass (rad/s), and the parameters as the compiled step reads them
-        self._st, self._par = np.zeros(1), np.zeros(4)
+        # the washout's low-pass (rad/s), the parameters as the compiled step reads them, and the
+        # interpreted step's measurement and command
+        self._st, self._par, self._io = np.zeros(1), np.zeros(4), np.zeros(2)
 
     def reset(self, t0, measurements):
         self._st[0] = measurements["r"]
 
+    def _params(self):
+        p = self._par
+        p[0], p[1], p[2], p[3] = self.gain, self.washout, self.limit, self.rate_hz
+        return p
+
     def native_step(self, steps=1):
         """:meth:`step_vector` compiled: ``(afcs.laws.transport_kernels.yaw_damper_native, its arrays)``,
         the gain, washout, limit and rate as they are now."""
-        p = self._par
-        p[0], p[1], p[2], p[3] = self.gain, self.washout, self.limit, self.rate_hz
-        return _kernels().yaw_damper_native, (self._st, p)
+        return _kernels().yaw_damper_native, (self._st, self._params())
 
     def step(self, t, measurements):
         return {"yaw_damper_cmd": YawDamper.step_vector(self, t, (measurements["r"],))[0]}
@@ -247,11 +250,10 @@ class YawDamper(Law):
     def step_vector(self, t, v):
         """:meth:`step` on a sequence: the yaw rate (rad/s) in, the rudder command (rad) out, as a
         1-tuple. What a Simulation calls."""
-        r, st = v[0], self._st
-        lp = float(st[0])
-        lp = lp + (r - lp) * (1.0 / self.rate_hz) / self.washout
-        st[0] = lp
-        return (_clip(self.gain * (r - lp), -self.limit, self.limit),)
+        io = self._io
+        io[0] = v[0]
+        _kernels().yaw_damper_native(io[0:1], io[1:2], t, self._st, self._params())
+        return (float(io[1]),)
 
 
 class ApproachGuidance:

@@ -514,7 +514,7 @@ class Wrap:
             raise ValueError(f"a wrapping kernel's state holds the inner law's measurements and outputs: "
                              f"arity {arity} < 2")
         self.pre, self.post, self.arity, self.inner = pre, post, int(arity), inner
-        self._hash = hash(self._key())          # asked at every sample (compose's cache)
+        self._hash = hash(self._key())          # asked at every call (compose's cache)
 
     def _key(self):
         return (self.pre, self.post, self.arity, self.inner)
@@ -601,6 +601,20 @@ def segments_dir():
     return cache_root() / "native"
 
 
+def segments_unwritable():
+    """Why composed segments cannot be written under :func:`segments_dir` (a sentence), or None: the
+    folder made if it is missing; one that cannot be made or written leaves runs to the interpreter
+    (``AFCS_CACHE`` naming a file, a read-only home)."""
+    folder = segments_dir()
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        return f"the compiled segments' folder {folder} cannot be made ({exc.strerror or exc})"
+    if not os.access(folder, os.W_OK | os.X_OK):
+        return f"the compiled segments' folder {folder} is not writable"
+    return None
+
+
 @functools.lru_cache(maxsize=None)
 def compose(kernels):
     """The compiled segment of a run whose laws step with `kernels`, in that order.
@@ -673,4 +687,4 @@ def compose(kernels):
 __all__ = ["FULL", "Io", "LAYOUT_RELEASES", "NOISY", "REACHED", "TRIPPED", "Wrap", "compose", "entry_points",
            "exec_pointer", "instant", "law_due",
            "law_views", "native_jit", "node_pointer", "node_value", "read_measures", "sample", "segments_dir",
-           "step_watched", "unavailable", "write_commands", "LAW", "NOT_QUIET", "SAMPLE"]
+           "segments_unwritable", "step_watched", "unavailable", "write_commands", "LAW", "NOT_QUIET", "SAMPLE"]

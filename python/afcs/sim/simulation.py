@@ -255,6 +255,15 @@ class _Segments:
         return self._compose(tuple(kernels)), states
 
 
+def _take_outputs(law_out, views):
+    """Before a compiled call: the laws' last outputs (commands and logs) of an interpreted step copied
+    into the segments' views of them, which then stand for them."""
+    for li, view in enumerate(views):
+        if law_out[li] is not view:
+            view[:] = law_out[li]
+            law_out[li] = view
+
+
 def _owner(cls, attr):
     return next((c for c in cls.__mro__ if attr in c.__dict__), None)
 
@@ -288,7 +297,7 @@ def _native_segments(sim, t0, watch, rec, conds):
             return None, why
     from . import native
 
-    why = native.unavailable()
+    why = native.unavailable() or native.segments_unwritable()
     if why:
         return None, why
     laws, starts, at = [], [], 0
@@ -988,10 +997,7 @@ class Run:
                         seg = native.spec(k1 - k)
                         if seg is not None:
                             mod, state = seg
-                            for li, view in enumerate(views):
-                                if law_out[li] is not view:
-                                    view[:] = law_out[li]   # the interpreter's last step (commands and logs)
-                                    law_out[li] = view
+                            _take_outputs(law_out, views)
                             code, kq, n, done = mod.run(ip, fp, meas, out, rows, k, k1, rec_div, flags, *state)
                             if n:
                                 self._rows.extend(rows[:n].tolist())
@@ -1040,10 +1046,7 @@ class Run:
                         done = advance(k_next - k)
                     else:
                         seg, state = seg
-                        for li, view in enumerate(views):
-                            if law_out[li] is not view:
-                                view[:] = law_out[li]     # the interpreter's last step (commands and logs)
-                                law_out[li] = view
+                        _take_outputs(law_out, views)
                         # the law's step here, the sample, and the steps to k_next in one call, unless the
                         # sample must be checked before the steps
                         last = k == k_end or (sampled and always)
